@@ -1,0 +1,1 @@
+# apps/: command-line programs. Each apps/<name>/main.cpp... see below.

@@ -1,0 +1,51 @@
+#include "core/sparse_vector.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace horde {
+
+SparseVector::SparseVector(std::size_t capacity) : index_(capacity), value_(capacity) {}
+
+void SparseVector::push(Index index, Real value) {
+  if (size_ == index_.size())
+    throw std::length_error("SparseVector::push: capacity " + std::to_string(index_.size()) + " exceeded");
+  index_[size_] = index;
+  value_[size_] = value;
+  ++size_;
+}
+
+void SparseVector::copy_from(const SparseVector& other) {
+  if (other.size_ > capacity())
+    throw std::length_error("SparseVector::copy_from: " + std::to_string(other.size_) +
+                            " entries do not fit capacity " + std::to_string(capacity()));
+  for (std::size_t k = 0; k < other.size_; ++k) {
+    index_[k] = other.index_[k];
+    value_[k] = other.value_[k];
+  }
+  size_ = other.size_;
+}
+
+Index SparseVector::max_index() const noexcept {
+  Index m = 0;
+  for (std::size_t k = 0; k < size_; ++k) m = index_[k] > m ? index_[k] : m;
+  return m;
+}
+
+Real SparseVector::dot(const Real* weights) const noexcept {
+  Real sum = 0;
+  for (std::size_t k = 0; k < size_; ++k) sum += weights[index_[k]] * value_[k];
+  return sum;
+}
+
+void SparseVector::add_scaled_to(Real scale, Real* weights) const noexcept {
+  for (std::size_t k = 0; k < size_; ++k) weights[index_[k]] += scale * value_[k];
+}
+
+Real SparseVector::squared_norm() const noexcept {
+  Real sum = 0;
+  for (std::size_t k = 0; k < size_; ++k) sum += value_[k] * value_[k];
+  return sum;
+}
+
+}  // namespace horde
