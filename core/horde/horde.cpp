@@ -1,0 +1,331 @@
+#include "core/horde/horde.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/policies/epsilon_greedy_policy.h"
+#include "core/policies/fixed_policy.h"
+#include "core/policies/gibbs_policy.h"
+#include "core/policies/greedy_policy.h"
+#include "core/policies/perturbed_gibbs_policy.h"
+#include "core/policies/uniform_policy.h"
+
+namespace horde {
+namespace {
+
+constexpr double kUdeRate = 0.01;          // β of every demon's UDE
+constexpr std::size_t kChunkDemons = 256;  // demons per parallel work item of a bank
+
+std::unique_ptr<Policy> make_policy(const PolicyDecl& p, Index actions) {
+  switch (p.kind) {
+    case PolicyKind::uniform: return std::make_unique<UniformPolicy>(actions);
+    case PolicyKind::fixed: {
+      std::vector<Real> dist(p.distribution.begin(), p.distribution.end());
+      return std::make_unique<FixedPolicy>(dist);
+    }
+    case PolicyKind::constant_action: {
+      std::vector<Real> dist(actions, Real(0));
+      dist[p.action] = 1;
+      return std::make_unique<FixedPolicy>(dist);
+    }
+    case PolicyKind::greedy: return std::make_unique<GreedyPolicy>(actions);
+    case PolicyKind::epsilon_greedy: return std::make_unique<EpsilonGreedyPolicy>(actions, static_cast<Real>(p.epsilon));
+    case PolicyKind::gibbs: return std::make_unique<GibbsPolicy>(actions, static_cast<Real>(p.temperature));
+    case PolicyKind::perturbed_gibbs:
+      return std::make_unique<PerturbedGibbsPolicy>(actions, static_cast<Real>(p.probability),
+                                                    static_cast<Real>(p.beta), static_cast<Real>(p.temperature));
+  }
+  return nullptr;
+}
+
+bool finite(Real x) { return std::isfinite(static_cast<double>(x)); }
+
+}  // namespace
+
+struct Horde::Solo {
+  std::unique_ptr<GQLambda> gq;
+  std::unique_ptr<GreedyGQ> greedy;
+  std::unique_ptr<OffPAC> off_pac;
+  Real prediction = 0, delta = 0;  // of the last update
+};
+
+DivergenceError::DivergenceError(std::string demon, std::string origin, std::uint64_t step, std::string what)
+    : std::runtime_error("demon '" + demon + "'" + (origin.empty() ? "" : " (declared at " + origin + ")") +
+                         " diverged at step " + std::to_string(step) + ": " + what),
+      demon_(std::move(demon)),
+      origin_(std::move(origin)),
+      step_(step) {}
+
+Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std::size_t threads)
+    : model_(model), env_(env), seed_(seed), pool_(threads), behaviour_rng_(Rng::stream(seed, "behaviour")) {
+  if (env.num_actions() != model.actions())
+    throw std::invalid_argument("Horde: the model was compiled for " + std::to_string(model.actions()) +
+                                " actions, the environment has " + std::to_string(env.num_actions()));
+  const Index A = static_cast<Index>(model.actions());
+  signals_.assign(model.signal_names().size(), 0);
+  for (std::size_t s = 0; s < model.derived_signals().size(); ++s)
+    if (model.derived_signals()[s].constant) signals_[model.first_derived_signal() + s] = *model.derived_signals()[s].constant;
+  next_signals_ = signals_;
+  for (const auto& f : model.feature_maps()) {
+    features_.emplace_back(f.map->max_active());
+    next_features_.emplace_back(f.map->max_active());
+  }
+  for (const auto& p : model.policies()) policy_objects_.push_back(make_policy(p.decl, A));
+  probs_.assign(model.policies().size() * A, 0);
+  next_probs_ = probs_;
+  preferences_.assign(A, 0);
+
+  for (Index b = 0; b < model.banks().size(); ++b) {
+    const CompiledBank& cb = model.banks()[b];
+    PredictionBankParams p;
+    p.kind = cb.kind;
+    p.memory = model.feature_maps()[cb.features].map->memory();
+    p.column_sizes = cb.column_sizes;
+    p.trace = cb.trace;
+    for (Index id : cb.demons) {
+      p.alpha.push_back(static_cast<Real>(model.demons()[id].decl.alpha));
+      p.alpha_w.push_back(static_cast<Real>(model.demons()[id].decl.alpha_w));
+    }
+    banks_.push_back(std::make_unique<PredictionBank>(p));
+    columns_.emplace_back(cb.columns.size());
+    rewards_.emplace_back(cb.demons.size(), 0);
+    zs_.emplace_back(cb.demons.size(), 0);
+    const std::size_t chunks = threads == 1 ? 1 : (cb.demons.size() + kChunkDemons - 1) / kChunkDemons;
+    chunks_.push_back(chunks);
+    for (std::size_t c = 0; c < chunks; ++c) tasks_.emplace_back(b, c);
+  }
+  for (Index id : model.solo_demons()) {
+    const CompiledDemon& d = model.demons()[id];
+    auto solo = std::make_unique<Solo>();
+    const Index memory = model.feature_maps()[d.features].map->memory();
+    const auto alpha = static_cast<Real>(d.decl.alpha), alpha_w = static_cast<Real>(d.decl.alpha_w);
+    switch (d.decl.learner) {
+      case LearnerKind::gq: solo->gq = std::make_unique<GQLambda>(GQLambdaParams{memory, A, alpha, alpha_w, d.decl.trace}); break;
+      case LearnerKind::greedy_gq:
+        solo->greedy = std::make_unique<GreedyGQ>(GreedyGQParams{memory, A, alpha, alpha_w, d.decl.trace});
+        break;
+      case LearnerKind::off_pac: {
+        OffPACParams p;
+        p.critic_memory = memory;
+        p.actor_state_memory = model.feature_maps()[d.actor_features].map->memory();
+        p.actions = A;
+        p.alpha_v = alpha;
+        p.alpha_w = alpha_w;
+        p.alpha_u = static_cast<Real>(d.decl.alpha_u);
+        p.critic_trace = d.decl.trace;
+        p.actor_trace = d.decl.actor_trace;
+        p.actor_decay = d.decl.actor_decay;
+        solo->off_pac = std::make_unique<OffPAC>(p);
+        break;
+      }
+      default: break;
+    }
+    solos_.push_back(std::move(solo));
+  }
+  for (std::size_t s = 0; s < solos_.size(); ++s) tasks_.emplace_back(kNone, s);
+  reports_.assign(model.demons().size(), DemonReport{});
+  udes_.assign(model.demons().size(), Ude(static_cast<Real>(kUdeRate)));
+}
+
+Horde::~Horde() = default;
+
+std::span<const Real> Horde::policy(Index p) const noexcept {
+  return {probs_.data() + static_cast<std::size_t>(p) * model_.actions(), model_.actions()};
+}
+
+void Horde::observe(const TimeStep& ts, std::vector<double>& signals) {
+  std::copy(ts.observation.begin(), ts.observation.end(), signals.begin());
+  signals[model_.reward_signal()] = ts.reward;
+  signals[model_.discount_signal()] = ts.discount;
+  const std::size_t first = model_.first_derived_signal();
+  const auto& derived = model_.derived_signals();
+  for (std::size_t s = 0; s < derived.size(); ++s)
+    if (derived[s].function) signals[first + s] = derived[s].function->evaluate(signals);
+}
+
+void Horde::encode(const std::vector<double>& signals, std::vector<SparseVector>& features) {
+  const auto& maps = model_.feature_maps();
+  for (std::size_t f = 0; f < maps.size(); ++f) maps[f].map->encode(signals, features[f]);
+}
+
+void Horde::evaluate_policies(const std::vector<SparseVector>& features, std::vector<Real>& probs) {
+  const std::size_t A = model_.actions();
+  const auto& policies = model_.policies();
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    const CompiledPolicy& cp = policies[p];
+    std::fill(preferences_.begin(), preferences_.end(), Real(0));
+    if (cp.demon != kNone) {
+      const CompiledDemon& d = model_.demons()[cp.demon];
+      const Solo& solo = *solos_[d.slot];
+      if (solo.gq) solo.gq->action_values(features[d.features], preferences_);
+      if (solo.greedy) solo.greedy->action_values(features[d.features], preferences_);
+      if (solo.off_pac) solo.off_pac->preferences(features[d.actor_features], preferences_);
+    }
+    policy_objects_[p]->probabilities(preferences_, std::span<Real>(probs.data() + p * A, A));
+  }
+}
+
+void Horde::choose_action() {
+  if (action_source_) {
+    auto [a, prob] = action_source_->next_action();
+    action_ = a;
+    behaviour_prob_ = static_cast<Real>(prob);
+    return;
+  }
+  const std::size_t A = model_.actions();
+  const Real* pb = probs_.data() + static_cast<std::size_t>(model_.behaviour()) * A;
+  action_ = static_cast<Index>(behaviour_rng_.categorical(pb, A));
+  behaviour_prob_ = pb[action_];
+}
+
+void Horde::begin_episode() {
+  for (auto& b : banks_) b->start_episode();
+  for (auto& s : solos_) {
+    if (s->gq) s->gq->start_episode();
+    if (s->greedy) s->greedy->start_episode();
+    if (s->off_pac) s->off_pac->start_episode();
+  }
+}
+
+void Horde::start() {
+  const TimeStep& ts = env_.reset(seed_);
+  begin_episode();
+  observe(ts, signals_);
+  encode(signals_, features_);
+  evaluate_policies(features_, probs_);
+  choose_action();
+  steps_ = episodes_ = episode_steps_ = 0;
+  episode_ended_ = false;
+  started_ = true;
+}
+
+void Horde::learn(const TimeStep& ts) {
+  const bool terminal = ts.terminal();
+  const std::size_t A = model_.actions();
+  auto rho_for = [&](Index target) -> Real {
+    return target == kNone ? Real(1) : probs_[static_cast<std::size_t>(target) * A + action_] / behaviour_prob_;
+  };
+  for (std::size_t b = 0; b < banks_.size(); ++b) {
+    const CompiledBank& cb = model_.banks()[b];
+    for (std::size_t k = 0; k < cb.columns.size(); ++k) {
+      const CompiledColumn& col = cb.columns[k];
+      ColumnStep& s = columns_[b][k];
+      s.rho = rho_for(col.target);
+      s.interest = static_cast<Real>(signals_[col.interest]);
+      s.gamma = static_cast<Real>(signals_[col.gamma]);
+      s.lambda = static_cast<Real>(signals_[col.lambda]);
+      s.gamma_next = terminal ? Real(0) : static_cast<Real>(next_signals_[col.gamma]);
+      s.lambda_next = static_cast<Real>(next_signals_[col.lambda]);
+    }
+    for (std::size_t slot = 0; slot < cb.demons.size(); ++slot) {
+      const CompiledDemon& d = model_.demons()[cb.demons[slot]];
+      rewards_[b][slot] = static_cast<Real>(next_signals_[d.reward]);
+      zs_[b][slot] = static_cast<Real>(next_signals_[d.z]);
+    }
+  }
+  // Phase 1: each bank's shared trace (banks in parallel).
+  pool_.run(banks_.size(), [&](std::size_t b) {
+    banks_[b]->update_trace(features_[model_.banks()[b].features], columns_[b].data());
+  });
+  // Phase 2: demon chunks of every bank, and the solo demons.
+  pool_.run(tasks_.size(), [&](std::size_t t) {
+    const auto [b, c] = tasks_[t];
+    if (b != kNone) {
+      const CompiledBank& cb = model_.banks()[b];
+      const std::size_t D = cb.demons.size(), n = chunks_[b];
+      const std::size_t d0 = D * c / n, d1 = D * (c + 1) / n;
+      banks_[b]->update_demons(d0, d1, features_[cb.features], next_features_[cb.features], columns_[b].data(),
+                               rewards_[b].data(), zs_[b].data());
+      return;
+    }
+    Solo& solo = *solos_[c];
+    const CompiledDemon& d = model_.demons()[model_.solo_demons()[c]];
+    Transition tr;
+    tr.interest = static_cast<Real>(signals_[d.interest]);
+    tr.gamma = static_cast<Real>(signals_[d.gamma]);
+    tr.lambda = static_cast<Real>(signals_[d.lambda]);
+    tr.reward = static_cast<Real>(next_signals_[d.reward]);
+    tr.z = static_cast<Real>(next_signals_[d.z]);
+    tr.gamma_next = terminal ? Real(0) : static_cast<Real>(next_signals_[d.gamma]);
+    tr.lambda_next = static_cast<Real>(next_signals_[d.lambda]);
+    const SparseVector& phi = features_[d.features];
+    const SparseVector& phi_next = next_features_[d.features];
+    if (solo.gq) {
+      tr.rho = rho_for(d.target);
+      solo.prediction = solo.gq->predict(phi, action_);
+      solo.delta = solo.gq->update(phi, action_, std::span<const Real>(next_probs_.data() + d.target * A, A), phi_next, tr);
+    } else if (solo.greedy) {
+      solo.prediction = solo.greedy->predict(phi, action_);
+      solo.delta = solo.greedy->update(phi, action_, behaviour_prob_, phi_next, tr);
+    } else {
+      solo.prediction = solo.off_pac->predict(phi);
+      solo.delta = solo.off_pac->update(phi, phi_next, features_[d.actor_features], action_, behaviour_prob_, tr);
+    }
+  });
+  for (std::size_t b = 0; b < banks_.size(); ++b) {
+    const auto& ids = model_.banks()[b].demons;
+    const auto pred = banks_[b]->last_prediction();
+    const auto delta = banks_[b]->last_delta();
+    for (std::size_t slot = 0; slot < ids.size(); ++slot) {
+      reports_[ids[slot]].prediction = pred[slot];
+      reports_[ids[slot]].delta = delta[slot];
+    }
+  }
+  for (std::size_t s = 0; s < solos_.size(); ++s) {
+    reports_[model_.solo_demons()[s]].prediction = solos_[s]->prediction;
+    reports_[model_.solo_demons()[s]].delta = solos_[s]->delta;
+  }
+  for (std::size_t d = 0; d < reports_.size(); ++d) reports_[d].ude = udes_[d].update(reports_[d].delta);
+}
+
+void Horde::check_finite() {
+  for (std::size_t d = 0; d < reports_.size(); ++d) {
+    const DemonReport& r = reports_[d];
+    if (!finite(r.delta) || !finite(r.prediction)) {
+      const CompiledDemon& cd = model_.demons()[d];
+      throw DivergenceError(cd.decl.name, cd.decl.origin, steps_,
+                            !finite(r.prediction) ? "its prediction is " + std::to_string(r.prediction)
+                                                  : "its TD error is " + std::to_string(r.delta));
+    }
+  }
+}
+
+void Horde::step() {
+  if (!started_) throw std::logic_error("Horde::step before start()");
+  const TimeStep& ts = env_.step(action_);
+  observe(ts, next_signals_);
+  encode(next_signals_, next_features_);
+  bool needs_next_policies = false;
+  for (Index id : model_.solo_demons()) needs_next_policies |= model_.demons()[id].decl.learner == LearnerKind::gq;
+  if (needs_next_policies) evaluate_policies(next_features_, next_probs_);
+  learn(ts);
+  ++steps_;
+  ++episode_steps_;
+  check_finite();
+  std::swap(signals_, next_signals_);
+  std::swap(features_, next_features_);
+  episode_ended_ = ts.last();
+  if (episode_ended_) {
+    ++episodes_;
+    episode_steps_ = 0;
+    const TimeStep& first = env_.reset();
+    begin_episode();
+    observe(first, signals_);
+    encode(signals_, features_);
+  }
+  evaluate_policies(features_, probs_);
+  choose_action();
+}
+
+Real Horde::predict(Index demon) const {
+  const CompiledDemon& d = model_.demons()[demon];
+  const SparseVector& phi = features_[d.features];
+  if (d.bank != kNone) return banks_[d.bank]->predict(phi, d.slot);
+  const Solo& solo = *solos_[d.slot];
+  if (solo.gq) return solo.gq->predict(phi, action_);
+  if (solo.greedy) return solo.greedy->predict(phi, action_);
+  return solo.off_pac->predict(phi);
+}
+
+}  // namespace horde

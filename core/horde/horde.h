@@ -1,0 +1,119 @@
+// A running Horde (MuJoCo's mjData beside the model): the per-run state of every demon and
+// the step that drives them all from one stream of experience. One step, as DESIGN.md:
+//   observe S_{t+1} -> derived signals -> each distinct φ once -> learn every demon
+//   (banks in parallel, then the solo control demons) -> monitors -> policies at S_{t+1}
+//   -> the behaviour picks A_{t+1}.
+// No allocation after construction. Results are bit-identical for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/environments/environment.h"
+#include "core/horde/model.h"
+#include "core/horde/thread_pool.h"
+#include "core/learners/gq_lambda.h"
+#include "core/learners/greedy_gq.h"
+#include "core/learners/off_pac.h"
+#include "core/monitors/ude.h"
+#include "core/policies/policy.h"
+#include "core/rng.h"
+
+namespace horde {
+
+// Where the actions come from: the behaviour policy (online), or a recorded stream.
+class ActionSource {
+ public:
+  virtual ~ActionSource() = default;
+  // The action taken at the current state and its behaviour probability π_b(A|S).
+  virtual std::pair<Index, double> next_action() = 0;
+};
+
+// What one demon reported in the last step.
+struct DemonReport {
+  Real prediction = 0;  // v(S_t) (or Q(S_t, A_t)) before the update
+  Real delta = 0;       // δ_t
+  Real ude = 0;         // UDE after this step
+};
+
+class Horde {
+ public:
+  // model must outlive the Horde; env is stepped by it. seed names every random stream.
+  Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std::size_t threads = 1);
+  ~Horde();
+
+  void set_action_source(ActionSource* source) noexcept { action_source_ = source; }  // null: the behaviour
+  void start();  // resets the environment (seeded), computes S_0 and chooses A_0
+  void step();   // one transition S_t, A_t -> S_{t+1} and every demon's update
+
+  std::uint64_t steps() const noexcept { return steps_; }        // transitions so far
+  std::uint64_t episodes() const noexcept { return episodes_; }  // episodes finished
+  std::uint64_t episode_steps() const noexcept { return episode_steps_; }
+  const TimeStep& time_step() const noexcept { return env_.current(); }  // the last time step
+  bool episode_ended() const noexcept { return episode_ended_; }        // the last step ended an episode
+  std::span<const double> signals() const noexcept { return signals_; }  // every signal slot at S_t
+  Index action() const noexcept { return action_; }                     // A_t, about to be taken
+  Real behaviour_probability() const noexcept { return behaviour_prob_; }  // π_b(A_t|S_t)
+  std::span<const Real> policy(Index p) const noexcept;                 // π_p(·|S_t)
+  const DemonReport& report(Index demon) const noexcept { return reports_[demon]; }
+  std::span<const DemonReport> reports() const noexcept { return reports_; }
+  Real predict(Index demon) const;  // the demon's current prediction at S_t (value; Q(S_t,A_t) for action values)
+  const HordeModel& model() const noexcept { return model_; }
+  std::size_t threads() const noexcept { return pool_.threads(); }
+  const PredictionBank& bank(Index b) const { return *banks_[b]; }
+
+ private:
+  struct Solo;  // one gq / greedy_gq / off_pac learner and its scratch
+
+  void observe(const TimeStep& ts, std::vector<double>& signals);     // env obs + runtime + derived signals
+  void encode(const std::vector<double>& signals, std::vector<SparseVector>& features);
+  void evaluate_policies(const std::vector<SparseVector>& features, std::vector<Real>& probs);
+  void learn(const TimeStep& ts);
+  void choose_action();
+  void begin_episode();
+  void check_finite();
+
+  const HordeModel& model_;
+  Environment& env_;
+  std::uint64_t seed_;
+  ThreadPool pool_;
+  ActionSource* action_source_ = nullptr;
+  Rng behaviour_rng_;
+
+  std::vector<double> signals_, next_signals_;         // every slot at S_t and S_{t+1}
+  std::vector<SparseVector> features_, next_features_; // per feature map
+  std::vector<std::unique_ptr<Policy>> policy_objects_;
+  std::vector<Real> probs_, next_probs_;               // policies × actions at S_t, S_{t+1}
+  std::vector<Real> preferences_;                      // scratch, A values
+  std::vector<std::unique_ptr<PredictionBank>> banks_;
+  std::vector<std::vector<ColumnStep>> columns_;       // per bank, per column
+  std::vector<std::vector<Real>> rewards_, zs_;        // per bank, per demon slot
+  std::vector<std::unique_ptr<Solo>> solos_;
+  std::vector<std::pair<Index, std::size_t>> tasks_;   // (bank, chunk) work items of phase 2, then solos
+  std::vector<std::size_t> chunks_;                    // per bank: number of demon chunks
+  std::vector<DemonReport> reports_;
+  std::vector<Ude> udes_;
+
+  Index action_ = 0;
+  Real behaviour_prob_ = 1;
+  std::uint64_t steps_ = 0, episodes_ = 0, episode_steps_ = 0;
+  bool episode_ended_ = false;
+  bool started_ = false;
+};
+
+// Thrown when a demon's prediction or δ becomes NaN or infinite.
+class DivergenceError : public std::runtime_error {
+ public:
+  DivergenceError(std::string demon, std::string origin, std::uint64_t step, std::string what);
+  const std::string& demon() const noexcept { return demon_; }
+  const std::string& origin() const noexcept { return origin_; }
+  std::uint64_t step() const noexcept { return step_; }
+
+ private:
+  std::string demon_, origin_;
+  std::uint64_t step_;
+};
+
+}  // namespace horde

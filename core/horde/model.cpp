@@ -1,0 +1,300 @@
+#include "core/horde/model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+
+namespace horde {
+namespace {
+
+std::string join_errors(const std::vector<ModelError>& errors) {
+  std::ostringstream out;
+  for (const auto& e : errors) {
+    out << e.item;
+    if (!e.field.empty()) out << " (" << e.field << ")";
+    out << ": " << e.message << "\n";
+  }
+  return out.str();
+}
+
+// Finds names in a list, recording an error (with the known names) when one is missing.
+template <class Names>
+std::string known_list(const Names& names) {
+  std::ostringstream out;
+  std::size_t shown = 0;
+  for (const auto& n : names) {
+    if (shown == 12) {
+      out << ", ...";
+      break;
+    }
+    out << (shown++ ? ", " : "") << "'" << n << "'";
+  }
+  return shown ? out.str() : "none";
+}
+
+class Compiler {
+ public:
+  std::vector<ModelError> errors;
+
+  void error(std::string item, std::string name, std::string field, std::string message) {
+    errors.push_back({std::move(item), std::move(name), std::move(field), std::move(message)});
+  }
+
+  // Index of `name` in `names`, or kNone with an error naming `what` and the known names.
+  Index lookup(const std::vector<std::string>& names, const std::string& name, const char* what,
+               const std::string& item, const std::string& owner, const std::string& field) {
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) return static_cast<Index>(it - names.begin());
+    if (name.empty())
+      error(item, owner, field, std::string("missing ") + what);
+    else
+      error(item, owner, field, std::string("unknown ") + what + " '" + name + "' (known: " + known_list(names) + ")");
+    return kNone;
+  }
+
+  void check_unique(const std::vector<std::string>& names, const char* item) {
+    std::map<std::string, int> seen;
+    for (const auto& n : names)
+      if (++seen[n] == 2) error(std::string(item) + " '" + n + "'", n, "name", "declared more than once");
+  }
+};
+
+template <class Decl>
+std::vector<std::string> names_of(const std::vector<Decl>& decls) {
+  std::vector<std::string> names;
+  for (const auto& d : decls) names.push_back(d.name);
+  return names;
+}
+
+bool is_prediction(LearnerKind k) {
+  return k == LearnerKind::td || k == LearnerKind::gtd || k == LearnerKind::emphatic_td;
+}
+
+PredictionKind prediction_kind(LearnerKind k) {
+  switch (k) {
+    case LearnerKind::td: return PredictionKind::td;
+    case LearnerKind::emphatic_td: return PredictionKind::emphatic;
+    default: return PredictionKind::gtd;
+  }
+}
+
+void check_step_sizes(Compiler& c, const std::string& item, const DemonDecl& d) {
+  auto positive = [&](double x, const char* field) {
+    if (!(x > 0) || !std::isfinite(x))
+      c.error(item, d.name, field, "step size " + std::to_string(x) + ": expected a finite value > 0");
+  };
+  auto non_negative = [&](double x, const char* field) {
+    if (!(x >= 0) || !std::isfinite(x))
+      c.error(item, d.name, field, "step size " + std::to_string(x) + ": expected a finite value >= 0");
+  };
+  positive(d.alpha, "learner.alpha");
+  if (d.learner != LearnerKind::td && d.learner != LearnerKind::emphatic_td) non_negative(d.alpha_w, "learner.alpha_w");
+  if (d.learner == LearnerKind::off_pac) positive(d.alpha_u, "learner.alpha_u");
+}
+
+}  // namespace
+
+ModelErrors::ModelErrors(std::vector<ModelError> errors)
+    : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
+
+const char* learner_kind_name(LearnerKind kind) noexcept {
+  switch (kind) {
+    case LearnerKind::td: return "td";
+    case LearnerKind::gtd: return "gtd";
+    case LearnerKind::emphatic_td: return "emphatic_td";
+    case LearnerKind::gq: return "gq";
+    case LearnerKind::greedy_gq: return "greedy_gq";
+    case LearnerKind::off_pac: return "off_pac";
+  }
+  return "?";
+}
+
+const char* policy_kind_name(PolicyKind kind) noexcept {
+  switch (kind) {
+    case PolicyKind::uniform: return "uniform";
+    case PolicyKind::fixed: return "fixed";
+    case PolicyKind::constant_action: return "constant_action";
+    case PolicyKind::greedy: return "greedy";
+    case PolicyKind::epsilon_greedy: return "epsilon_greedy";
+    case PolicyKind::gibbs: return "gibbs";
+    case PolicyKind::perturbed_gibbs: return "perturbed_gibbs";
+  }
+  return "?";
+}
+
+HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_signals, std::size_t actions)
+    : blueprint_(std::move(blueprint)), actions_(actions), environment_signals_(environment_signals.size()) {
+  Compiler c;
+  if (actions_ == 0) c.error("environment", "", "", "has no actions");
+
+  // Signals: the environment's, then "reward" and "discount", then the derived ones.
+  signal_names_ = environment_signals.names();
+  for (const char* runtime : {"reward", "discount"}) {
+    if (environment_signals.find(runtime))
+      c.error("environment", "", "", std::string("defines a signal '") + runtime + "', a name the runtime reserves");
+    signal_names_.push_back(runtime);
+  }
+  for (const auto& s : blueprint_.signals) {
+    if (!s.constant && !s.function) c.error("signal '" + s.name + "'", s.name, "", "has neither a constant nor a function");
+    signal_names_.push_back(s.name);
+  }
+  c.check_unique(signal_names_, "signal");
+  const auto feature_names = names_of(blueprint_.features);
+  const auto policy_names = names_of(blueprint_.policies);
+  const auto demon_names = names_of(blueprint_.demons);
+  c.check_unique(feature_names, "feature map");
+  c.check_unique(policy_names, "policy");
+  c.check_unique(demon_names, "demon");
+  for (const auto& f : blueprint_.features)
+    if (!f.map) c.error("feature map '" + f.name + "'", f.name, "", "has no map");
+
+  // Demons: resolve every name.
+  demons_.reserve(blueprint_.demons.size());
+  for (const auto& d : blueprint_.demons) {
+    const std::string item = "demon '" + d.name + "'";
+    CompiledDemon cd;
+    cd.decl = d;
+    cd.features = c.lookup(feature_names, d.features, "feature map", item, d.name, "answer.features");
+    if (d.learner == LearnerKind::off_pac)
+      cd.actor_features = d.actor_features.empty()
+                              ? cd.features
+                              : c.lookup(feature_names, d.actor_features, "feature map", item, d.name,
+                                         "answer.actor_features");
+    const bool own_target = d.learner == LearnerKind::greedy_gq || d.learner == LearnerKind::off_pac;
+    if (!own_target) {
+      const std::string target = d.target.empty() && d.learner == LearnerKind::td ? blueprint_.behaviour : d.target;
+      cd.target = c.lookup(policy_names, target, "policy", item, d.name, "question.target");
+    } else if (!d.target.empty()) {
+      c.error(item, d.name, "question.target",
+              std::string("a ") + learner_kind_name(d.learner) + " demon learns its own target policy; remove it");
+    }
+    cd.reward = c.lookup(signal_names_, d.reward, "signal", item, d.name, "question.r");
+    cd.z = c.lookup(signal_names_, d.z, "signal", item, d.name, "question.z");
+    cd.gamma = c.lookup(signal_names_, d.gamma, "signal", item, d.name, "question.gamma");
+    cd.lambda = c.lookup(signal_names_, d.lambda, "signal", item, d.name, "answer.lambda");
+    cd.interest = c.lookup(signal_names_, d.interest, "signal", item, d.name, "answer.interest");
+    check_step_sizes(c, item, d);
+    try {
+      validate("trace", d.trace);
+    } catch (const std::exception& e) {
+      c.error(item, d.name, "learner.trace", e.what());
+    }
+    demons_.push_back(std::move(cd));
+  }
+
+  // Policies: the demons they read must provide values (greedy, ε-greedy) or preferences (Gibbs).
+  for (const auto& p : blueprint_.policies) {
+    const std::string item = "policy '" + p.name + "'";
+    CompiledPolicy cp{p, kNone};
+    switch (p.kind) {
+      case PolicyKind::fixed: {
+        double sum = 0;
+        bool negative = false;
+        for (double x : p.distribution) {
+          sum += x;
+          negative = negative || !(x >= 0);
+        }
+        if (p.distribution.size() != actions_)
+          c.error(item, p.name, "distribution",
+                  "has " + std::to_string(p.distribution.size()) + " probabilities: expected " +
+                      std::to_string(actions_) + " (one per action)");
+        else if (negative || std::abs(sum - 1) > 1e-9)
+          c.error(item, p.name, "distribution", "expected non-negative probabilities summing to 1");
+        break;
+      }
+      case PolicyKind::constant_action:
+        if (p.action >= actions_)
+          c.error(item, p.name, "action",
+                  "action " + std::to_string(p.action) + ": expected one of 0.." + std::to_string(actions_ - 1));
+        break;
+      case PolicyKind::greedy:
+      case PolicyKind::epsilon_greedy:
+      case PolicyKind::gibbs:
+      case PolicyKind::perturbed_gibbs: {
+        cp.demon = c.lookup(demon_names, p.demon, "demon", item, p.name, "demon");
+        if (cp.demon != kNone) {
+          const LearnerKind k = blueprint_.demons[cp.demon].learner;
+          const bool values = k == LearnerKind::gq || k == LearnerKind::greedy_gq;
+          if (!values && k != LearnerKind::off_pac)
+            c.error(item, p.name, "demon",
+                    "demon '" + p.demon + "' is a " + learner_kind_name(k) +
+                        " demon: expected a gq, greedy_gq or off_pac demon (one with action values or preferences)");
+        }
+        if (p.kind == PolicyKind::epsilon_greedy && !(p.epsilon >= 0 && p.epsilon <= 1))
+          c.error(item, p.name, "epsilon", "epsilon " + std::to_string(p.epsilon) + ": expected a value in [0, 1]");
+        if ((p.kind == PolicyKind::gibbs || p.kind == PolicyKind::perturbed_gibbs) &&
+            !(p.temperature > 0 && std::isfinite(p.temperature)))
+          c.error(item, p.name, "temperature", "expected a finite value > 0");
+        if (p.kind == PolicyKind::perturbed_gibbs && !(p.probability >= 0 && p.probability <= 1))
+          c.error(item, p.name, "probability", "expected a value in [0, 1]");
+        break;
+      }
+      case PolicyKind::uniform: break;
+    }
+    policies_.push_back(std::move(cp));
+  }
+  behaviour_ = c.lookup(policy_names, blueprint_.behaviour, "policy", "behaviour", "", "behaviour");
+  for (auto& d : demons_)
+    if (d.decl.learner == LearnerKind::td && d.target != kNone && d.target != behaviour_)
+      c.error("demon '" + d.decl.name + "'", d.decl.name, "question.target",
+              "a td demon is on-policy: its target must be the behaviour '" + blueprint_.behaviour +
+                  "' (use gtd for another target)");
+  if (!c.errors.empty()) throw ModelErrors(std::move(c.errors));
+
+  // Banks: prediction demons grouped by (φ, kind, trace); columns by (γ, λ, I, π).
+  std::map<std::tuple<Index, int, std::size_t, double, int>, Index> bank_of;
+  std::vector<std::vector<std::pair<Index, Index>>> members;  // per bank: (column, demon)
+  for (Index id = 0; id < demons_.size(); ++id) {
+    CompiledDemon& d = demons_[id];
+    if (!is_prediction(d.decl.learner)) {
+      d.slot = static_cast<Index>(solo_.size());
+      solo_.push_back(id);
+      continue;
+    }
+    const auto key = std::make_tuple(d.features, static_cast<int>(d.decl.learner), d.decl.trace.cap,
+                                     static_cast<double>(d.decl.trace.threshold), static_cast<int>(d.decl.trace.kind));
+    auto [it, fresh] = bank_of.emplace(key, static_cast<Index>(banks_.size()));
+    if (fresh) {
+      banks_.push_back({prediction_kind(d.decl.learner), d.features, d.decl.trace, {}, {}, {}});
+      members.emplace_back();
+    }
+    CompiledBank& bank = banks_[it->second];
+    const Index target = d.decl.learner == LearnerKind::td ? kNone : d.target;
+    CompiledColumn column{d.gamma, d.lambda, d.interest, target};
+    auto same = [&](const CompiledColumn& x) {
+      return x.gamma == column.gamma && x.lambda == column.lambda && x.interest == column.interest &&
+             x.target == column.target;
+    };
+    auto col = std::find_if(bank.columns.begin(), bank.columns.end(), same);
+    if (col == bank.columns.end()) col = bank.columns.insert(bank.columns.end(), column);
+    d.bank = it->second;
+    members[it->second].emplace_back(static_cast<Index>(col - bank.columns.begin()), id);
+  }
+  for (std::size_t b = 0; b < banks_.size(); ++b) {
+    auto& m = members[b];
+    std::stable_sort(m.begin(), m.end(), [](auto& x, auto& y) { return x.first < y.first; });
+    banks_[b].column_sizes.assign(banks_[b].columns.size(), 0);
+    for (auto [col, id] : m) {
+      demons_[id].slot = static_cast<Index>(banks_[b].demons.size());
+      banks_[b].demons.push_back(id);
+      ++banks_[b].column_sizes[col];
+    }
+  }
+}
+
+Index HordeModel::find_demon(std::string_view name) const noexcept {
+  for (Index i = 0; i < demons_.size(); ++i)
+    if (demons_[i].decl.name == name) return i;
+  return kNone;
+}
+
+Index HordeModel::find_signal(std::string_view name) const noexcept {
+  for (Index i = 0; i < signal_names_.size(); ++i)
+    if (signal_names_[i] == name) return i;
+  return kNone;
+}
+
+}  // namespace horde
