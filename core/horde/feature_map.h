@@ -47,4 +47,18 @@ class DenseFeatureMap final : public FeatureMap {
   DenseFeatures dense_;
 };
 
+// Tabular features: the signal at `input`, rounded down, selects one of `size` features
+// (index = value). A value outside [0, size) is an error: it names a state the table lacks.
+class OneHotFeatureMap final : public FeatureMap {
+ public:
+  OneHotFeatureMap(Index input, Index size);  // InvalidParameter unless size >= 1
+  void encode(std::span<const double> signals, SparseVector& out) const override;
+  std::size_t max_active() const noexcept override { return 1; }
+  Index memory() const noexcept override { return size_; }
+
+ private:
+  Index input_;  // signal position
+  Index size_;   // number of features
+};
+
 }  // namespace horde

@@ -67,6 +67,7 @@ Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std:
   for (std::size_t s = 0; s < model.derived_signals().size(); ++s)
     if (model.derived_signals()[s].constant) signals_[model.first_derived_signal() + s] = *model.derived_signals()[s].constant;
   next_signals_ = signals_;
+  arrived_ = signals_;
   for (const auto& f : model.feature_maps()) {
     features_.emplace_back(f.map->max_active());
     next_features_.emplace_back(f.map->max_active());
@@ -306,7 +307,11 @@ void Horde::step() {
   std::swap(signals_, next_signals_);
   std::swap(features_, next_features_);
   episode_ended_ = ts.last();
+  last_step_.type = ts.type;
+  last_step_.reward = ts.reward;
+  last_step_.discount = ts.discount;
   if (episode_ended_) {
+    arrived_ = signals_;
     ++episodes_;
     episode_steps_ = 0;
     const TimeStep& first = env_.reset();

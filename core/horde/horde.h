@@ -51,7 +51,11 @@ class Horde {
   std::uint64_t steps() const noexcept { return steps_; }        // transitions so far
   std::uint64_t episodes() const noexcept { return episodes_; }  // episodes finished
   std::uint64_t episode_steps() const noexcept { return episode_steps_; }
-  const TimeStep& time_step() const noexcept { return env_.current(); }  // the last time step
+  // The last transition's outcome: its reward, discount and step type (valid after a reset too).
+  const TimeStep& last_step() const noexcept { return last_step_; }
+  // Signals of the state the last transition arrived in (the terminal state when it ended an
+  // episode; signals() is then already the next episode's first state).
+  std::span<const double> arrived_signals() const noexcept { return episode_ended_ ? arrived_ : signals_; }
   bool episode_ended() const noexcept { return episode_ended_; }        // the last step ended an episode
   std::span<const double> signals() const noexcept { return signals_; }  // every signal slot at S_t
   Index action() const noexcept { return action_; }                     // A_t, about to be taken
@@ -83,6 +87,8 @@ class Horde {
   Rng behaviour_rng_;
 
   std::vector<double> signals_, next_signals_;         // every slot at S_t and S_{t+1}
+  std::vector<double> arrived_;                        // S_{t+1} of a transition that ended an episode
+  TimeStep last_step_;                                 // outcome of the last transition (no observation)
   std::vector<SparseVector> features_, next_features_; // per feature map
   std::vector<std::unique_ptr<Policy>> policy_objects_;
   std::vector<Real> probs_, next_probs_;               // policies × actions at S_t, S_{t+1}

@@ -1,0 +1,193 @@
+// The Horde runtime: a compiled model stepped on an environment. Demons learned through the
+// runtime's banks must match reference learners fed the same stream by hand; results must not
+// depend on the thread count; bad blueprints must be rejected with every problem listed.
+#include "core/horde/horde.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "core/environments/mountain_car.h"
+#include "core/environments/random_walk.h"
+#include "core/learners/gtd_lambda.h"
+#include "core/learners/td_lambda.h"
+
+namespace horde {
+namespace {
+
+SignalDecl constant(std::string name, double value) { return SignalDecl{std::move(name), value, nullptr}; }
+
+DemonDecl prediction(std::string name, LearnerKind kind, std::string target, std::string lambda, double alpha) {
+  DemonDecl d;
+  d.name = std::move(name);
+  d.learner = kind;
+  d.alpha = alpha;
+  d.alpha_w = kind == LearnerKind::gtd ? 0.01 : 0;
+  d.trace = TraceParams{1000, 0, TraceKind::accumulating};
+  d.features = "tabular";
+  d.target = std::move(target);
+  d.reward = "reward";
+  d.z = "zero";
+  d.gamma = "one";
+  d.lambda = std::move(lambda);
+  d.interest = "one";
+  return d;
+}
+
+// A 5-state random walk with behaviour 0.5/0.5 and a target that goes left with 0.3.
+HordeBlueprint random_walk_blueprint() {
+  HordeBlueprint b;
+  b.signals = {constant("zero", 0), constant("one", 1), constant("half", 0.5), constant("lambda9", 0.9)};
+  b.features = {{"tabular", std::make_shared<OneHotFeatureMap>(0, 7)}};
+  PolicyDecl behave{"behave", PolicyKind::fixed, {0.5, 0.5}};
+  PolicyDecl target{"target", PolicyKind::fixed, {0.3, 0.7}};
+  b.policies = {behave, target};
+  b.behaviour = "behave";
+  b.demons = {prediction("gtd_half", LearnerKind::gtd, "target", "half", 0.05),
+              prediction("gtd_nine", LearnerKind::gtd, "target", "lambda9", 0.03),
+              prediction("gtd_nine_b", LearnerKind::gtd, "target", "lambda9", 0.02),
+              prediction("td_half", LearnerKind::td, "behave", "half", 0.05)};
+  return b;
+}
+
+TEST(Horde, CompilesDemonsIntoBanksAndColumns) {
+  RandomWalk env;
+  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  ASSERT_EQ(model.banks().size(), 2u);  // gtd and td over the same features
+  const CompiledBank& gtd = model.banks()[0];
+  EXPECT_EQ(gtd.columns.size(), 2u);    // λ = 0.5 and λ = 0.9
+  EXPECT_EQ(gtd.column_sizes, (std::vector<std::size_t>{1, 2}));
+  EXPECT_EQ(model.signal_names()[1], "reward");
+  EXPECT_EQ(model.find_demon("td_half"), 3u);
+}
+
+TEST(Horde, BankedDemonsMatchReferenceLearnersOnTheSameStream) {
+  RandomWalk env;
+  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  Horde horde(model, env, 42);
+  horde.start();
+  const TraceParams trace{1000, 0, TraceKind::accumulating};
+  GTDLambda half({7, 0.05, 0.01, trace}), nine({7, 0.03, 0.01, trace}), nine_b({7, 0.02, 0.01, trace});
+  TDLambda td({7, 0.05, trace});
+  SparseVector phi(1), next(1);
+  const double target_prob[2] = {0.3, 0.7};
+  for (int t = 0; t < 3000; ++t) {
+    phi.clear();
+    phi.push(static_cast<Index>(horde.signals()[0]));
+    const Index a = horde.action();
+    horde.step();
+    const TimeStep& ts = horde.last_step();
+    next.clear();
+    next.push(static_cast<Index>(horde.arrived_signals()[0]));
+    Transition tr;
+    tr.rho = target_prob[a] / 0.5;
+    tr.reward = ts.reward;
+    tr.gamma_next = ts.terminal() ? 0 : 1;
+    tr.lambda = tr.lambda_next = 0.5;
+    EXPECT_NEAR(horde.report(0).delta, half.update(phi, next, tr), 1e-12);
+    Transition on = tr;
+    on.rho = 1;
+    EXPECT_NEAR(horde.report(3).delta, td.update(phi, next, on), 1e-12);
+    tr.lambda = tr.lambda_next = 0.9;
+    EXPECT_NEAR(horde.report(1).delta, nine.update(phi, next, tr), 1e-12);
+    EXPECT_NEAR(horde.report(2).delta, nine_b.update(phi, next, tr), 1e-12);
+    if (ts.last()) {
+      for (auto* l : {&half, &nine, &nine_b}) l->start_episode();
+      td.start_episode();
+    }
+  }
+  EXPECT_GT(horde.episodes(), 100u);
+  // The target goes right with 0.7: v_π of the middle state of the 5-state walk is well above
+  // the behaviour's 0.5; the on-policy TD demon estimates the behaviour's 0.5.
+  SparseVector middle(1);
+  middle.push(3);
+  EXPECT_GT(half.predict(middle), 0.6);
+  EXPECT_NEAR(td.predict(middle), 0.5, 0.1);
+}
+
+TEST(Horde, ResultsAreBitIdenticalForAnyThreadCount) {
+  HordeBlueprint b = random_walk_blueprint();
+  for (int k = 0; k < 600; ++k)  // enough demons for several chunks per bank
+    b.demons.push_back(prediction("extra" + std::to_string(k), LearnerKind::gtd, "target",
+                                  k % 2 ? "half" : "lambda9", 0.001 * (1 + k % 7)));
+  RandomWalk env1, env2;
+  HordeModel model(b, env1.signals(), env1.num_actions());
+  Horde one(model, env1, 7, 1), two(model, env2, 7, 2);
+  one.start();
+  two.start();
+  for (int t = 0; t < 500; ++t) {
+    one.step();
+    two.step();
+  }
+  for (Index d = 0; d < model.demons().size(); ++d) {
+    ASSERT_EQ(one.report(d).prediction, two.report(d).prediction) << model.demons()[d].decl.name;
+    ASSERT_EQ(one.report(d).delta, two.report(d).delta);
+  }
+}
+
+TEST(Horde, ReportsEveryBadReference) {
+  HordeBlueprint b = random_walk_blueprint();
+  b.demons[0].features = "tabulr";
+  b.demons[1].target = "nobody";
+  b.demons[2].lambda = "";
+  b.demons[3].target = "target";  // td is on-policy
+  b.demons.push_back(b.demons[1]);  // duplicate name
+  b.policies[1].distribution = {0.3, 0.6};
+  RandomWalk env;
+  try {
+    HordeModel model(b, env.signals(), env.num_actions());
+    FAIL() << "compiled a bad blueprint";
+  } catch (const ModelErrors& e) {
+    std::vector<std::string> lines;
+    for (const auto& err : e.errors()) lines.push_back(err.item + " (" + err.field + "): " + err.message);
+    EXPECT_EQ(lines, (std::vector<std::string>{
+                         "demon 'gtd_nine' (name): declared more than once",
+                         "demon 'gtd_half' (answer.features): unknown feature map 'tabulr' (known: 'tabular')",
+                         "demon 'gtd_nine' (question.target): unknown policy 'nobody' (known: 'behave', 'target')",
+                         "demon 'gtd_nine_b' (answer.lambda): missing signal",
+                         "demon 'gtd_nine' (question.target): unknown policy 'nobody' (known: 'behave', 'target')",
+                         "policy 'target' (distribution): expected non-negative probabilities summing to 1",
+                         "demon 'td_half' (question.target): a td demon is on-policy: its target must be the "
+                         "behaviour 'behave' (use gtd for another target)",
+                     }));
+  }
+}
+
+TEST(Horde, TdTargetMustBeTheBehaviour) {
+  HordeBlueprint b = random_walk_blueprint();
+  b.demons = {prediction("td", LearnerKind::td, "target", "half", 0.1)};
+  RandomWalk env;
+  try {
+    HordeModel model(b, env.signals(), env.num_actions());
+    FAIL();
+  } catch (const ModelErrors& e) {
+    ASSERT_EQ(e.errors().size(), 1u);
+    EXPECT_EQ(e.errors()[0].message,
+              "a td demon is on-policy: its target must be the behaviour 'behave' (use gtd for another target)");
+  }
+}
+
+TEST(Horde, DivergenceNamesTheDemonAndWhereItWasDeclared) {
+  HordeBlueprint b = random_walk_blueprint();
+  b.demons = {prediction("wild", LearnerKind::td, "behave", "one", 1e30)};
+  b.demons[0].origin = "configs/wild.yaml:7";
+  b.demons[0].reward = "huge";
+  b.signals.push_back(constant("huge", 1e30));
+  RandomWalk env;
+  HordeModel model(b, env.signals(), env.num_actions());
+  Horde horde(model, env, 1);
+  horde.start();
+  try {
+    for (int t = 0; t < 100; ++t) horde.step();
+    FAIL() << "no divergence reported";
+  } catch (const DivergenceError& e) {
+    EXPECT_EQ(e.demon(), "wild");
+    EXPECT_NE(std::string(e.what()).find("demon 'wild' (declared at configs/wild.yaml:7) diverged at step"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace horde
