@@ -65,6 +65,7 @@ struct DemonDecl {
   double alpha = 0;         // α (td, emphatic_td), α_v (gtd, off_pac), α_θ (gq, greedy_gq)
   double alpha_w = 0;       // gradient-correction step size (gtd, gq, greedy_gq, off_pac)
   double alpha_u = 0;       // actor step size (off_pac)
+  bool step_sizes_per_feature = false;  // α, α_w, α_u are divided by φ's (ψ's for α_u) active-feature count
   TraceParams trace;        // the demon's trace (the critic's for off_pac)
   TraceParams actor_trace;  // off_pac: the actor's trace
   ActorTraceDecay actor_decay = ActorTraceDecay::gamma_lambda;  // off_pac

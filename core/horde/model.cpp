@@ -177,6 +177,15 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
     cd.lambda = c.lookup(signal_names_, d.lambda, "signal", item, d.name, "answer.lambda");
     cd.interest = c.lookup(signal_names_, d.interest, "signal", item, d.name, "answer.interest");
     check_step_sizes(c, item, d);
+    if (d.step_sizes_per_feature && cd.features != kNone && blueprint_.features[cd.features].map) {
+      const double active = static_cast<double>(blueprint_.features[cd.features].map->max_active());
+      cd.decl.alpha /= active;
+      cd.decl.alpha_w /= active;
+      const Index actor = cd.actor_features != kNone ? cd.actor_features : cd.features;
+      if (blueprint_.features[actor].map)
+        cd.decl.alpha_u /= static_cast<double>(blueprint_.features[actor].map->max_active());
+      cd.decl.step_sizes_per_feature = false;  // applied
+    }
     try {
       validate("trace", d.trace);
     } catch (const std::exception& e) {

@@ -1,0 +1,57 @@
+// The builder signatures of every type table: what a registered `type:` turns into.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/environments/environment.h"
+#include "core/horde/blueprint.h"
+#include "core/horde/feature_map.h"
+#include "core/horde/params.h"
+#include "core/horde/signal_function.h"
+#include "core/horde/type_table.h"
+
+namespace horde {
+
+// Resolves a signal name to its slot; throws std::invalid_argument for an unknown name.
+using SignalLookup = std::function<Index(const std::string& name)>;
+
+// Scalar functions of the state (cumulants r, z; γ; interests I; λ).
+using SignalFunctionBuilder =
+    std::function<std::shared_ptr<const SignalFunction>(const Params&, const SignalLookup&)>;
+using SignalFunctionTable = TypeTable<SignalFunctionBuilder>;
+
+// Feature maps φ; `signal_count` is the length of the signal vector they will read.
+using FeatureMapBuilder =
+    std::function<std::shared_ptr<const FeatureMap>(const Params&, const SignalLookup&, std::size_t signal_count)>;
+using FeatureMapTable = TypeTable<FeatureMapBuilder>;
+
+// Policies (targets π and behaviours π_b): fills everything but the name.
+using PolicyBuilder = std::function<PolicyDecl(const Params&)>;
+using PolicyTable = TypeTable<PolicyBuilder>;
+
+// Environments.
+using EnvironmentBuilder = std::function<std::unique_ptr<Environment>(const Params&)>;
+using EnvironmentTable = TypeTable<EnvironmentBuilder>;
+
+// Learners: fills the learner fields of a demon (kind, step sizes, traces).
+using LearnerBuilder = std::function<void(const Params&, DemonDecl&)>;
+using LearnerTable = TypeTable<LearnerBuilder>;
+
+// Adds the scalar functions every slot accepts (scaled, sum, product, indicator, clip,
+// terminate_when, timescale) to `table`.
+void add_common_signal_functions(SignalFunctionTable& table);
+
+// The learner types: td, gtd, emphatic_td, gq, greedy_gq, off_pac.
+const LearnerTable& learner_types();
+// The policy types (targets and behaviours alike): uniform, fixed, constant_action, greedy,
+// epsilon_greedy, gibbs, perturbed_gibbs.
+const PolicyTable& policy_types();
+// The built-in environments: random_walk, baird, mountain_car, continuous_grid_world (and
+// whatever else registers itself through register_environment before the first call).
+const EnvironmentTable& environment_types();
+// Adds an environment type (the soccer and replay environments register this way).
+void register_environment(TypeEntry<EnvironmentBuilder> entry);
+
+}  // namespace horde

@@ -1,0 +1,67 @@
+// The environments a config's `environment: {type: ...}` may name.
+#include "core/environments/baird_counterexample.h"
+#include "core/environments/continuous_grid_world.h"
+#include "core/environments/mountain_car.h"
+#include "core/environments/random_walk.h"
+#include "core/horde/builders.h"
+
+namespace horde {
+namespace {
+
+ParamSpec step_limit() {
+  return bounded(integer_param("step_limit", "steps after which an episode is cut (0: none)", 0), 0, std::nullopt);
+}
+
+EnvironmentTable& table() {
+  static EnvironmentTable t = [] {
+    EnvironmentTable e("environment");
+    e.add({"random_walk", "a chain of states between two terminals (Sutton & Barto example 6.2); signal: state",
+           {bounded(integer_param("states", "non-terminal states", 5), 1, std::nullopt),
+            bounded(integer_param("start", "start state (0: the middle)", 0), 0, std::nullopt),
+            number_param("right_reward", "reward for reaching the right end", 1.0),
+            number_param("left_reward", "reward for reaching the left end", 0.0)},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             RandomWalkOptions o;
+             o.states = static_cast<std::size_t>(p.integer("states"));
+             o.start = static_cast<std::size_t>(p.integer("start"));
+             o.right_reward = p.number("right_reward");
+             o.left_reward = p.number("left_reward");
+             return std::make_unique<RandomWalk>(o);
+           }});
+    e.add({"baird", "Baird's counterexample (Sutton & Barto §11.2): 7 states, dashed/solid; signal: state",
+           {bounded(number_param("discount", "the task's γ", 0.99), 0, 1)},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             return std::make_unique<BairdCounterexample>(BairdOptions{p.number("discount")});
+           }});
+    e.add({"mountain_car", "Mountain Car (Sutton & Barto §10.1); signals: position, velocity; 3 actions",
+           {step_limit()},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             return std::make_unique<MountainCar>(MountainCarOptions{static_cast<std::size_t>(p.integer("step_limit"))});
+           }});
+    e.add({"continuous_grid_world", "the unit square with a goal corner (Degris et al. 2012); signals: x, y; 4 actions",
+           {bounded(number_param("move", "length of one move", 0.05), 0, 1, true),
+            bounded(number_param("noise_sd", "Gaussian noise per coordinate per step", 0.01), 0, std::nullopt),
+            bounded(number_param("goal_size", "side of the goal square", 0.1), 0, 1, true),
+            number_param("start_x", "start x", 0.1), number_param("start_y", "start y", 0.1), step_limit()},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             ContinuousGridWorldOptions o;
+             o.move = p.number("move");
+             o.noise_sd = p.number("noise_sd");
+             o.goal_size = p.number("goal_size");
+             o.start_x = p.number("start_x");
+             o.start_y = p.number("start_y");
+             o.step_limit = static_cast<std::size_t>(p.integer("step_limit"));
+             return std::make_unique<ContinuousGridWorld>(o);
+           }});
+    return e;
+  }();
+  return t;
+}
+
+}  // namespace
+
+const EnvironmentTable& environment_types() { return table(); }
+
+void register_environment(TypeEntry<EnvironmentBuilder> entry) { table().add(std::move(entry)); }
+
+}  // namespace horde
