@@ -4,6 +4,7 @@
 #include "core/environments/mountain_car.h"
 #include "core/environments/random_walk.h"
 #include "core/horde/builders.h"
+#include "core/horde/experience_log.h"
 
 namespace horde {
 namespace {
@@ -52,6 +53,11 @@ EnvironmentTable& table() {
              o.start_y = p.number("start_y");
              o.step_limit = static_cast<std::size_t>(p.integer("step_limit"));
              return std::make_unique<ContinuousGridWorld>(o);
+           }});
+    ParamSpec file{"file", ParamSpec::Type::text, "the experience file a run recorded (`run.record`)", true};
+    e.add({"replay", "replays recorded experience (signals, actions, π_b) so demons learn offline", {file},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             return std::make_unique<ReplayEnvironment>(p.text("file"));
            }});
     return e;
   }();
