@@ -7,12 +7,8 @@ namespace horde {
 
 SparseVector::SparseVector(std::size_t capacity) : index_(capacity), value_(capacity) {}
 
-void SparseVector::push(Index index, Real value) {
-  if (size_ == index_.size())
-    throw std::length_error("SparseVector::push: capacity " + std::to_string(index_.size()) + " exceeded");
-  index_[size_] = index;
-  value_[size_] = value;
-  ++size_;
+void SparseVector::throw_full() const {
+  throw std::length_error("SparseVector::push: capacity " + std::to_string(index_.size()) + " exceeded");
 }
 
 void SparseVector::copy_from(const SparseVector& other) {

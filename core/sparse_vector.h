@@ -15,7 +15,13 @@ class SparseVector {
   explicit SparseVector(std::size_t capacity = 0);  // capacity: most entries it will hold
 
   void clear() noexcept { size_ = 0; }                 // no entries; keeps the capacity
-  void push(Index index, Real value = Real(1));        // appends; throws std::length_error past capacity
+  // Appends; throws std::length_error past capacity. Inline: tile coding calls it per tile.
+  void push(Index index, Real value = Real(1)) {
+    if (size_ == index_.size()) throw_full();
+    index_[size_] = index;
+    value_[size_] = value;
+    ++size_;
+  }
   void copy_from(const SparseVector& other);           // same entries; throws if other is larger than capacity
 
   std::size_t size() const noexcept { return size_; }          // number of stored entries
@@ -32,6 +38,7 @@ class SparseVector {
   Real squared_norm() const noexcept;                              // sum_k value_k^2
 
  private:
+  [[noreturn]] void throw_full() const;  // the capacity error, out of line
   std::vector<Index> index_;  // capacity-sized; the first size_ entries are live
   std::vector<Real> value_;   // values aligned with index_
   std::size_t size_ = 0;      // live entries

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,16 @@ enum class PolicyKind {
   epsilon_greedy,   // greedy with probability 1-ε, uniform ε
   gibbs,            // softmax of `demon`'s preferences / temperature (Off-PAC actor or action values)
   perturbed_gibbs,  // the paper's Off-PAC behaviour (probability, beta)
+  function,         // a user function of the signals (e.g. Lua) gives the probabilities
+};
+
+// A policy written as a function of the state's signals (the DSL implements it for Lua).
+class PolicyFunction {
+ public:
+  virtual ~PolicyFunction() = default;
+  // probs[a] = π(a|s) for the signals of state s; must be >= 0 and sum to 1 (checked by the caller).
+  virtual void probabilities(std::span<const double> signals, std::span<Real> probs) const = 0;
+  virtual std::string describe() const = 0;  // for messages
 };
 
 struct PolicyDecl {
@@ -56,6 +67,7 @@ struct PolicyDecl {
   double temperature = 1;            // gibbs, perturbed_gibbs
   double probability = 0.01;         // perturbed_gibbs: chance of a perturbation
   double beta = 0.5;                 // perturbed_gibbs: size of the perturbation
+  std::shared_ptr<const PolicyFunction> function;  // function
 };
 
 struct DemonDecl {

@@ -107,8 +107,8 @@ void add_common_signal_functions(SignalFunctionTable& table) {
              [](const Params& p, const SignalLookup& lookup) -> std::shared_ptr<const SignalFunction> {
                return std::make_shared<Scaled>(lookup(p.text("signal")), p.number("scale"), p.number("offset"));
              }});
-  ParamSpec signals{"signals", ParamSpec::Type::signals, "the signals", true};
-  ParamSpec weights{"weights", ParamSpec::Type::numbers, "one weight per signal (default 1 each)"};
+  ParamSpec signals = typed_param("signals", ParamSpec::Type::signals, "the signals", true);
+  ParamSpec weights = typed_param("weights", ParamSpec::Type::numbers, "one weight per signal (default 1 each)", false);
   table.add({"sum", "weighted sum of signals: Σ weights[k]·signals[k]", {signals, weights},
              [](const Params& p, const SignalLookup& lookup) -> std::shared_ptr<const SignalFunction> {
                auto xs = lookup_all(p.names("signals"), lookup);

@@ -35,6 +35,7 @@ std::unique_ptr<Policy> make_policy(const PolicyDecl& p, Index actions) {
     case PolicyKind::perturbed_gibbs:
       return std::make_unique<PerturbedGibbsPolicy>(actions, static_cast<Real>(p.probability),
                                                     static_cast<Real>(p.beta), static_cast<Real>(p.temperature));
+    case PolicyKind::function: return nullptr;  // evaluated through decl.function
   }
   return nullptr;
 }
@@ -125,6 +126,7 @@ Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std:
     solos_.push_back(std::move(solo));
   }
   for (std::size_t s = 0; s < solos_.size(); ++s) tasks_.emplace_back(kNone, s);
+  for (Index id : model.solo_demons()) needs_next_policies_ |= model.demons()[id].decl.learner == LearnerKind::gq;
   reports_.assign(model.demons().size(), DemonReport{});
   udes_.assign(model.demons().size(), Ude(static_cast<Real>(kUdeRate)));
 }
@@ -150,11 +152,26 @@ void Horde::encode(const std::vector<double>& signals, std::vector<SparseVector>
   for (std::size_t f = 0; f < maps.size(); ++f) maps[f].map->encode(signals, features[f]);
 }
 
-void Horde::evaluate_policies(const std::vector<SparseVector>& features, std::vector<Real>& probs) {
+void Horde::evaluate_policies(const std::vector<double>& signals, const std::vector<SparseVector>& features,
+                              std::vector<Real>& probs) {
   const std::size_t A = model_.actions();
   const auto& policies = model_.policies();
   for (std::size_t p = 0; p < policies.size(); ++p) {
     const CompiledPolicy& cp = policies[p];
+    if (cp.decl.function) {
+      const std::span<Real> out(probs.data() + p * A, A);
+      cp.decl.function->probabilities(signals, out);
+      double sum = 0;
+      bool negative = false;
+      for (Real x : out) {
+        sum += static_cast<double>(x);
+        negative = negative || !(x >= 0);
+      }
+      if (negative || !(std::abs(sum - 1) < 1e-6))
+        throw std::runtime_error("policy '" + cp.decl.name + "' (" + cp.decl.function->describe() +
+                                 ") gave probabilities that are not a distribution (sum " + std::to_string(sum) + ")");
+      continue;
+    }
     std::fill(preferences_.begin(), preferences_.end(), Real(0));
     if (cp.demon != kNone) {
       const CompiledDemon& d = model_.demons()[cp.demon];
@@ -194,7 +211,7 @@ void Horde::start() {
   begin_episode();
   observe(ts, signals_);
   encode(signals_, features_);
-  evaluate_policies(features_, probs_);
+  evaluate_policies(signals_, features_, probs_);
   choose_action();
   steps_ = episodes_ = episode_steps_ = 0;
   episode_ended_ = false;
@@ -297,9 +314,7 @@ void Horde::step() {
   const TimeStep& ts = env_.step(action_);
   observe(ts, next_signals_);
   encode(next_signals_, next_features_);
-  bool needs_next_policies = false;
-  for (Index id : model_.solo_demons()) needs_next_policies |= model_.demons()[id].decl.learner == LearnerKind::gq;
-  if (needs_next_policies) evaluate_policies(next_features_, next_probs_);
+  if (needs_next_policies_) evaluate_policies(next_signals_, next_features_, next_probs_);
   learn(ts);
   ++steps_;
   ++episode_steps_;
@@ -319,7 +334,7 @@ void Horde::step() {
     observe(first, signals_);
     encode(signals_, features_);
   }
-  evaluate_policies(features_, probs_);
+  evaluate_policies(signals_, features_, probs_);
   choose_action();
 }
 

@@ -73,7 +73,8 @@ class Horde {
 
   void observe(const TimeStep& ts, std::vector<double>& signals);     // env obs + runtime + derived signals
   void encode(const std::vector<double>& signals, std::vector<SparseVector>& features);
-  void evaluate_policies(const std::vector<SparseVector>& features, std::vector<Real>& probs);
+  void evaluate_policies(const std::vector<double>& signals, const std::vector<SparseVector>& features,
+                         std::vector<Real>& probs);
   void learn(const TimeStep& ts);
   void choose_action();
   void begin_episode();
@@ -107,6 +108,7 @@ class Horde {
   std::uint64_t steps_ = 0, episodes_ = 0, episode_steps_ = 0;
   bool episode_ended_ = false;
   bool started_ = false;
+  bool needs_next_policies_ = false;  // a GQ demon needs π(·|S_{t+1}) before the update
 };
 
 // Thrown when a demon's prediction or δ becomes NaN or infinite.

@@ -121,6 +121,7 @@ const char* policy_kind_name(PolicyKind kind) noexcept {
     case PolicyKind::epsilon_greedy: return "epsilon_greedy";
     case PolicyKind::gibbs: return "gibbs";
     case PolicyKind::perturbed_gibbs: return "perturbed_gibbs";
+    case PolicyKind::function: return "function";
   }
   return "?";
 }
@@ -241,6 +242,9 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
           c.error(item, p.name, "probability", "expected a value in [0, 1]");
         break;
       }
+      case PolicyKind::function:
+        if (!p.function) c.error(item, p.name, "", "has no function");
+        break;
       case PolicyKind::uniform: break;
     }
     policies_.push_back(std::move(cp));

@@ -81,33 +81,40 @@ std::string Params::text_or(std::string_view name, std::string fallback) const {
 }
 
 ParamSpec number_param(std::string name, std::string doc, std::optional<double> fallback) {
-  ParamSpec p{std::move(name), ParamSpec::Type::number, std::move(doc)};
+  ParamSpec p = typed_param(std::move(name), ParamSpec::Type::number, std::move(doc), false);
   if (fallback) p.fallback = *fallback;
   return p;
 }
 
 ParamSpec integer_param(std::string name, std::string doc, std::optional<std::int64_t> fallback) {
-  ParamSpec p{std::move(name), ParamSpec::Type::integer, std::move(doc)};
+  ParamSpec p = typed_param(std::move(name), ParamSpec::Type::integer, std::move(doc), false);
   if (fallback) p.fallback = *fallback;
   return p;
 }
 
 ParamSpec boolean_param(std::string name, std::string doc, bool fallback) {
-  ParamSpec p{std::move(name), ParamSpec::Type::boolean, std::move(doc)};
+  ParamSpec p = typed_param(std::move(name), ParamSpec::Type::boolean, std::move(doc), false);
   p.fallback = fallback;
   return p;
 }
 
 ParamSpec text_param(std::string name, std::string doc, std::vector<std::string> choices, std::string fallback) {
-  ParamSpec p{std::move(name), ParamSpec::Type::text, std::move(doc)};
+  ParamSpec p = typed_param(std::move(name), ParamSpec::Type::text, std::move(doc), false);
   p.choices = std::move(choices);
   p.fallback = std::move(fallback);
   return p;
 }
 
 ParamSpec signal_param(std::string name, std::string doc) {
-  ParamSpec p{std::move(name), ParamSpec::Type::signal, std::move(doc)};
-  p.required = true;
+  return typed_param(std::move(name), ParamSpec::Type::signal, std::move(doc), true);
+}
+
+ParamSpec typed_param(std::string name, ParamSpec::Type type, std::string doc, bool is_required) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.type = type;
+  p.doc = std::move(doc);
+  p.required = is_required;
   return p;
 }
 

@@ -73,6 +73,7 @@ ParamSpec integer_param(std::string name, std::string doc, std::optional<std::in
 ParamSpec boolean_param(std::string name, std::string doc, bool fallback);
 ParamSpec text_param(std::string name, std::string doc, std::vector<std::string> choices, std::string fallback);
 ParamSpec signal_param(std::string name, std::string doc);   // required
+ParamSpec typed_param(std::string name, ParamSpec::Type type, std::string doc, bool is_required);  // any type, no default
 ParamSpec required(ParamSpec spec);                          // marks it required (drops the default)
 ParamSpec bounded(ParamSpec spec, std::optional<double> min, std::optional<double> max, bool min_exclusive = false);
 

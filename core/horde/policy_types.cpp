@@ -5,7 +5,7 @@ namespace horde {
 namespace {
 
 ParamSpec demon_param() {
-  ParamSpec p{"demon", ParamSpec::Type::text, "the gq, greedy_gq or off_pac demon whose values it follows", true};
+  ParamSpec p = typed_param("demon", ParamSpec::Type::text, "the gq, greedy_gq or off_pac demon whose values it follows", true);
   return p;
 }
 
@@ -29,7 +29,7 @@ PolicyTable make_table() {
   const ParamSpec temperature =
       bounded(number_param("temperature", "divides the preferences before the softmax", 1.0), 0, std::nullopt, true);
   t.add({"uniform", "every action with probability 1/A", {}, make(PolicyKind::uniform)});
-  ParamSpec distribution{"distribution", ParamSpec::Type::numbers, "one probability per action, summing to 1", true};
+  ParamSpec distribution = typed_param("distribution", ParamSpec::Type::numbers, "one probability per action, summing to 1", true);
   t.add({"fixed", "a fixed distribution over the actions", {distribution}, make(PolicyKind::fixed)});
   t.add({"constant_action", "always the same action",
          {bounded(required(integer_param("action", "the action")), 0, std::nullopt)}, make(PolicyKind::constant_action)});

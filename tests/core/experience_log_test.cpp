@@ -14,6 +14,14 @@
 namespace horde {
 namespace {
 
+PolicyDecl policy(std::string name, PolicyKind kind, std::vector<double> distribution = {}) {
+  PolicyDecl p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.distribution = std::move(distribution);
+  return p;
+}
+
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("horde_" + std::to_string(::getpid()) + "_" + name)).string();
 }
@@ -22,7 +30,7 @@ HordeBlueprint walk_blueprint() {
   HordeBlueprint b;
   b.signals = {{"zero", 0.0, nullptr}, {"one", 1.0, nullptr}, {"lam", 0.7, nullptr}};
   b.features = {{"tabular", std::make_shared<OneHotFeatureMap>(0, 9)}};
-  b.policies = {{"behave", PolicyKind::fixed, {0.5, 0.5}}, {"left", PolicyKind::fixed, {0.9, 0.1}}};
+  b.policies = {policy("behave", PolicyKind::fixed, {0.5, 0.5}), policy("left", PolicyKind::fixed, {0.9, 0.1})};
   b.behaviour = "behave";
   for (int k = 0; k < 3; ++k) {
     DemonDecl d;
@@ -102,7 +110,7 @@ TEST(ExperienceLog, RejectsTruncatedRecordsAndBadActions) {
   {
     ExperienceWriter writer(path, env.signals(), env.num_actions());
     HordeBlueprint b;
-    b.policies = {{"u", PolicyKind::uniform}};
+    b.policies = {policy("u", PolicyKind::uniform)};
     b.behaviour = "u";
     HordeModel model(b, env.signals(), env.num_actions());
     Horde h(model, env, 1);

@@ -16,6 +16,14 @@
 namespace horde {
 namespace {
 
+PolicyDecl policy(std::string name, PolicyKind kind, std::vector<double> distribution = {}) {
+  PolicyDecl p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.distribution = std::move(distribution);
+  return p;
+}
+
 SignalDecl constant(std::string name, double value) { return SignalDecl{std::move(name), value, nullptr}; }
 
 DemonDecl prediction(std::string name, LearnerKind kind, std::string target, std::string lambda, double alpha) {
@@ -40,8 +48,8 @@ HordeBlueprint random_walk_blueprint() {
   HordeBlueprint b;
   b.signals = {constant("zero", 0), constant("one", 1), constant("half", 0.5), constant("lambda9", 0.9)};
   b.features = {{"tabular", std::make_shared<OneHotFeatureMap>(0, 7)}};
-  PolicyDecl behave{"behave", PolicyKind::fixed, {0.5, 0.5}};
-  PolicyDecl target{"target", PolicyKind::fixed, {0.3, 0.7}};
+  PolicyDecl behave = policy("behave", PolicyKind::fixed, {0.5, 0.5});
+  PolicyDecl target = policy("target", PolicyKind::fixed, {0.3, 0.7});
   b.policies = {behave, target};
   b.behaviour = "behave";
   b.demons = {prediction("gtd_half", LearnerKind::gtd, "target", "half", 0.05),

@@ -1,0 +1,94 @@
+#include "apps/horde/command_line.h"
+
+#include <algorithm>
+
+namespace horde {
+namespace {
+
+const std::vector<std::string> kCommands = {"run", "check", "print-config", "diff", "list", "help"};
+
+bool is_override(const std::string& arg) {
+  if (arg.empty()) return false;
+  if (arg[0] == '~') return arg.size() > 1;
+  return arg.find('=') != std::string::npos && arg[0] != '-';
+}
+
+std::size_t parse_count(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  long long value = -1;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < 1) throw UsageError(flag + ": expected an integer >= 1, got '" + text + "'");
+  return static_cast<std::size_t>(value);
+}
+
+}  // namespace
+
+std::string usage() {
+  return "usage: horde COMMAND [ARGS] [key=value ...] [options]\n"
+         "\n"
+         "commands:\n"
+         "  run CONFIG [overrides] [--out DIR] [--threads N] [--resume DIR] [--quiet]\n"
+         "                         learn every demon of CONFIG; results in runs/<config>/<time>/ (or --out)\n"
+         "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
+         "  print-config CONFIG [overrides] [--provenance]\n"
+         "                         the resolved config as canonical YAML (with the origin of every value)\n"
+         "  diff A B [overrides]             key-by-key difference of two resolved configs\n"
+         "  list [SECTION]                   registered learners, policies, functions, feature maps, environments\n"
+         "  help                             this text\n"
+         "\n"
+         "overrides (Hydra style): key=value sets an existing key, +key=value adds one, ++key=value sets or adds,\n"
+         "~key deletes; paths are dotted, lists by index or by name: demons.role.answer.lambda=0.4, demons[0].name=x\n";
+}
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine c;
+  if (argc < 2) throw UsageError("missing command");
+  c.command = argv[1];
+  if (c.command == "--help" || c.command == "-h") c.command = "help";
+  if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
+    throw UsageError("unknown command '" + c.command + "' (expected one of: run, check, print-config, diff, list, help)");
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const std::string& flag) -> std::string {
+      const auto eq = arg.find('=');
+      if (eq != std::string::npos) return arg.substr(eq + 1);
+      if (i + 1 >= argc) throw UsageError(flag + ": missing value");
+      return argv[++i];
+    };
+    auto flag_is = [&](const char* name) { return arg == name || arg.rfind(std::string(name) + "=", 0) == 0; };
+    if (flag_is("--out")) {
+      c.out = value("--out");
+    } else if (flag_is("--resume")) {
+      c.resume = value("--resume");
+    } else if (flag_is("--threads")) {
+      c.threads = parse_count("--threads", value("--threads"));
+    } else if (arg == "--provenance") {
+      c.provenance = true;
+    } else if (arg == "--quiet" || arg == "-q") {
+      c.quiet = true;
+    } else if (arg == "--help" || arg == "-h") {
+      c.command = "help";
+    } else if (arg.rfind("--", 0) == 0) {
+      throw UsageError("unknown option '" + arg + "'");
+    } else if (is_override(arg)) {
+      c.overrides.push_back(arg);
+    } else {
+      c.positional.push_back(arg);
+    }
+  }
+  const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";
+  if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty() && c.positional.empty()))
+    throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));
+  if (c.command == "diff" && c.positional.size() != 2)
+    throw UsageError("diff: expected two CONFIG files, got " + std::to_string(c.positional.size()));
+  if (c.command == "list" && c.positional.size() > 1) throw UsageError("list: expected at most one SECTION");
+  if (!c.out.empty() && !c.resume.empty()) throw UsageError("--out and --resume exclude each other");
+  if (c.provenance && c.command != "print-config") throw UsageError("--provenance goes with print-config");
+  return c;
+}
+
+}  // namespace horde

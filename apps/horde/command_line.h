@@ -1,0 +1,35 @@
+// The `horde` command line: a subcommand, its positional arguments, Hydra-style overrides
+// (`key=value`, `+key=value`, `++key=value`, `~key`) and --options. Parsing never exits: a
+// bad command line is a UsageError whose message names the argument and what was expected.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace horde {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CommandLine {
+  std::string command;                 // run, check, print-config, diff, list, help
+  std::vector<std::string> positional; // config paths (diff: two), list: a section
+  std::vector<std::string> overrides;  // in command-line order
+  std::string out;                     // --out DIR
+  std::string resume;                  // --resume DIR
+  std::optional<std::size_t> threads;  // --threads N
+  bool provenance = false;             // --provenance
+  bool quiet = false;                  // --quiet: no progress on stderr
+};
+
+// Parses argv[1..]; UsageError on a bad command line.
+CommandLine parse_command_line(int argc, char** argv);
+
+// The help text.
+std::string usage();
+
+}  // namespace horde

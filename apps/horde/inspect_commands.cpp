@@ -1,0 +1,164 @@
+// horde check, print-config, diff and list: commands that read configs and registries and
+// write nothing but their output.
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "answers/answer_functions.h"
+#include "apps/horde/commands.h"
+#include "apps/horde/load_horde.h"
+#include "core/horde/builders.h"
+#include "dsl/canonical_yaml.h"
+#include "dsl/spec_diff.h"
+#include "questions/question_functions.h"
+
+namespace horde {
+namespace {
+
+// Prints the diagnostics of a failed load to stderr; returns 2.
+int report_errors(const LoadedHorde& loaded) {
+  std::cerr << loaded.config.diagnostics.report();
+  return 2;
+}
+
+std::string megabytes(double bytes) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1) << bytes / (1024.0 * 1024.0) << " MiB";
+  return out.str();
+}
+
+const char* param_type(ParamSpec::Type t) {
+  switch (t) {
+    case ParamSpec::Type::number: return "number";
+    case ParamSpec::Type::integer: return "integer";
+    case ParamSpec::Type::boolean: return "boolean";
+    case ParamSpec::Type::text: return "string";
+    case ParamSpec::Type::signal: return "signal";
+    case ParamSpec::Type::numbers: return "numbers";
+    case ParamSpec::Type::signals: return "signals";
+    case ParamSpec::Type::records: return "list of maps";
+  }
+  return "?";
+}
+
+std::string value_text(const ParamValue& v) {
+  std::ostringstream out;
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) out << (x ? "true" : "false");
+        else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::string>) out << x;
+        else out << "[...]";
+      },
+      v);
+  return out.str();
+}
+
+template <class Builder>
+void list_table(const TypeTable<Builder>& table, const std::string& section, std::ostream& out) {
+  out << section << " (" << table.what() << " types):\n";
+  for (const auto& e : table.entries()) {
+    out << "  " << e.type << ": " << e.doc << "\n";
+    for (const auto& p : e.params) {
+      out << "      " << p.name << " (" << param_type(p.type);
+      if (p.required) out << ", required";
+      else if (p.fallback) out << ", default " << value_text(*p.fallback);
+      out << "): " << p.doc << "\n";
+      for (const auto& f : p.fields)
+        out << "          ." << f.name << " (" << param_type(f.type) << (f.required ? ", required" : "")
+            << "): " << f.doc << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+int check_command(const CommandLine& c) {
+  LoadedHorde loaded = load_horde(c.positional[0], c.overrides, true);
+  if (!loaded.ok()) return report_errors(loaded);
+  const HordeModel& m = *loaded.compiled.model;
+  const Environment& env = *loaded.compiled.environment;
+  std::cout << c.positional[0] << ": ok\n";
+  std::cout << "environment: " << env.name() << " (" << env.signals().size() << " signals, " << env.num_actions()
+            << " actions)\n";
+  std::cout << "signals: " << m.signal_names().size() << " (" << loaded.compiled.derived_signals
+            << " derived from function slots, each computed once per step)\n";
+  std::cout << "feature maps: " << m.feature_maps().size() << "\n";
+  for (const auto& f : m.feature_maps())
+    std::cout << "  " << f.name << ": " << f.map->max_active() << " active of " << f.map->memory() << "\n";
+  std::map<std::string, int> kinds;
+  for (const auto& d : m.demons()) ++kinds[learner_kind_name(d.decl.learner)];
+  std::cout << "demons: " << m.demons().size() << " (";
+  bool first = true;
+  for (const auto& [k, n] : kinds) {
+    std::cout << (first ? "" : ", ") << n << " " << k;
+    first = false;
+  }
+  std::cout << ")\n";
+  double bytes = 0;
+  std::cout << "banks: " << m.banks().size() << "\n";
+  for (std::size_t b = 0; b < m.banks().size(); ++b) {
+    const CompiledBank& bank = m.banks()[b];
+    const double rows = m.feature_maps()[bank.features].map->memory();
+    const double arrays = bank.kind == PredictionKind::gtd ? 2 : 1;
+    const double reserved = rows * static_cast<double>(bank.demons.size()) * sizeof(Real) * arrays;
+    bytes += reserved;
+    std::cout << "  bank " << b << ": " << bank.demons.size() << " "
+              << (bank.kind == PredictionKind::gtd ? "gtd" : bank.kind == PredictionKind::td ? "td" : "emphatic_td")
+              << " demons over '" << m.feature_maps()[bank.features].name << "', " << bank.columns.size()
+              << " trace column(s), weights " << megabytes(reserved) << " reserved (resident only where touched)\n";
+  }
+  for (Index id : m.solo_demons()) {
+    const CompiledDemon& d = m.demons()[id];
+    const double rows = m.feature_maps()[d.features].map->memory();
+    const double per_action = d.decl.learner == LearnerKind::off_pac ? 1 : static_cast<double>(m.actions());
+    const double arrays = d.decl.learner == LearnerKind::off_pac ? 2 + static_cast<double>(m.actions()) : 2;
+    const double b = rows * per_action * arrays * sizeof(Real);
+    bytes += b;
+    std::cout << "  solo " << learner_kind_name(d.decl.learner) << " demon '" << d.decl.name << "': " << megabytes(b)
+              << "\n";
+  }
+  std::cout << "policies: " << m.policies().size() << ", behaviour '" << m.policies()[m.behaviour()].decl.name
+            << "'\n";
+  std::cout << "weight memory: " << megabytes(bytes) << " reserved\n";
+  return 0;
+}
+
+int print_config_command(const CommandLine& c) {
+  LoadedHorde loaded = load_horde(c.positional[0], c.overrides, false);
+  if (!loaded.ok()) return report_errors(loaded);
+  PrintOptions options;
+  options.provenance = c.provenance;
+  std::cout << print_yaml(loaded.config.spec, options);
+  return 0;
+}
+
+int diff_command(const CommandLine& c) {
+  LoadedHorde a = load_horde(c.positional[0], c.overrides, false);
+  LoadedHorde b = load_horde(c.positional[1], c.overrides, false);
+  if (!a.ok()) return report_errors(a);
+  if (!b.ok()) return report_errors(b);
+  const auto lines = diff_specs(a.config.spec, b.config.spec);
+  for (const auto& line : lines) std::cout << line << "\n";
+  if (lines.empty()) std::cout << "no differences\n";
+  return 0;
+}
+
+int list_command(const CommandLine& c) {
+  const std::string section = c.positional.empty() ? "" : c.positional[0];
+  const std::vector<std::string> sections = {"learners", "policies", "questions", "answers", "features", "environments"};
+  if (!section.empty() && std::find(sections.begin(), sections.end(), section) == sections.end())
+    throw UsageError("list: unknown section '" + section +
+                     "' (expected learners, policies, questions, answers, features or environments)");
+  auto want = [&](const char* s) { return section.empty() || section == s; };
+  if (want("learners")) list_table(learner_types(), "learners", std::cout);
+  if (want("policies")) list_table(policy_types(), "policies (targets π and behaviours π_b)", std::cout);
+  if (want("questions")) list_table(question_functions(), "questions (γ, r, z)", std::cout);
+  if (want("answers")) list_table(answer_functions(), "answers (interest I, λ)", std::cout);
+  if (want("features")) list_table(feature_map_types(), "features (φ)", std::cout);
+  if (want("environments")) list_table(environment_types(), "environments", std::cout);
+  return 0;
+}
+
+}  // namespace horde

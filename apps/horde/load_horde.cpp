@@ -1,0 +1,28 @@
+#include "apps/horde/load_horde.h"
+
+#include <filesystem>
+
+#include "dsl/standard_registries.h"
+
+namespace horde {
+
+LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& overrides, bool compile) {
+  LoadOptions options;
+  options.registries = standard_registries();
+  options.registries.environment_signals = [](const Spec& environment) -> std::optional<std::vector<std::string>> {
+    Diagnostics ignored;  // a bad environment is reported by validation and compilation
+    auto env = build_environment(environment, KeyPath(), ignored);
+    if (!env) return std::nullopt;
+    std::vector<std::string> names = env->signals().names();
+    names.push_back("reward");
+    names.push_back("discount");
+    return names;
+  };
+  LoadedHorde out{load_config(path, overrides, options), {}};
+  if (compile && out.config.ok()) out.compiled = compile_horde(out.config.spec, out.config.lua, out.config.diagnostics);
+  return out;
+}
+
+std::string config_name(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace horde

@@ -1,0 +1,34 @@
+// horde: the user's door to the Horde runtime (see `horde help`).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "apps/horde/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace horde;
+  CommandLine c;
+  try {
+    c = parse_command_line(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "horde: error: " << e.what() << "\n" << usage();
+    return 2;
+  }
+  try {
+    if (c.command == "help") {
+      std::cout << usage();
+      return 0;
+    }
+    if (c.command == "run") return run_command(c);
+    if (c.command == "check") return check_command(c);
+    if (c.command == "print-config") return print_config_command(c);
+    if (c.command == "diff") return diff_command(c);
+    return list_command(c);
+  } catch (const UsageError& e) {
+    std::cerr << "horde: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "horde: error: " << e.what() << "\n";
+    return 1;
+  }
+}

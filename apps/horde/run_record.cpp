@@ -1,0 +1,93 @@
+#include "apps/horde/run_record.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/horde/json_writer.h"
+
+namespace horde {
+namespace fs = std::filesystem;
+namespace {
+
+std::string utc_timestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H-%M-%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+RunRecord::RunRecord(const std::string& out, const std::string& config_name) {
+  std::error_code ec;
+  if (!out.empty()) {
+    folder_ = out;
+    if (fs::exists(folder_) && !fs::is_empty(folder_, ec))
+      throw std::runtime_error(out + ": the run folder exists and is not empty; refusing to overwrite it");
+  } else {
+    const fs::path base = fs::path("runs") / config_name / utc_timestamp();
+    folder_ = base;
+    for (int k = 2; fs::exists(folder_); ++k) folder_ = base.string() + "-" + std::to_string(k);
+  }
+  fs::create_directories(folder_, ec);
+  if (ec) throw std::runtime_error(folder_.string() + ": cannot create the run folder: " + ec.message());
+}
+
+RunRecord RunRecord::reopen(const std::string& folder) {
+  if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such run folder to resume");
+  return RunRecord(fs::path(folder));
+}
+
+void RunRecord::write_text(const std::string& name, const std::string& text) const {
+  const fs::path target = path(name);
+  const fs::path temp = target.string() + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw std::runtime_error(temp.string() + ": cannot write");
+  }
+  fs::rename(temp, target);
+}
+
+void RunRecord::copy_in(const std::string& source, const std::string& name) const {
+  const fs::path target = path(name);
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  fs::copy_file(source, target, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw std::runtime_error(source + ": cannot copy into the run folder: " + ec.message());
+}
+
+void RunRecord::set_status(const std::string& status, const std::string& reason, std::uint64_t steps) const {
+  std::ostringstream text;
+  JsonWriter json(text);
+  json.begin_object().field("status", status).field("reason", reason).field("steps", steps).end_object();
+  write_text("status.json", text.str());
+}
+
+std::string RunRecord::status() const {
+  std::ifstream in(path("status.json"));
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto key = all.find("\"status\": \"");
+  if (key == std::string::npos) return "";
+  const auto start = key + 11;
+  return all.substr(start, all.find('"', start) - start);
+}
+
+MetricsWriter::MetricsWriter(const fs::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
+  if (!out_) throw std::runtime_error(file.string() + ": cannot write metrics");
+  if (!append) out_ << "step,demon,metric,value\n";
+}
+
+void MetricsWriter::row(std::uint64_t step, const std::string& demon, const char* metric, double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", value);
+  out_ << step << ',' << demon << ',' << metric << ',' << buf << '\n';
+}
+
+}  // namespace horde

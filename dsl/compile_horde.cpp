@@ -1,0 +1,381 @@
+#include "dsl/compile_horde.h"
+
+#include <map>
+#include <stdexcept>
+
+#include "answers/answer_functions.h"
+#include "core/horde/builders.h"
+#include "dsl/canonical_yaml.h"
+#include "dsl/lua/lua_function.h"
+#include "dsl/lua/lua_signal_function.h"
+#include "dsl/lua/lua_state.h"
+#include "questions/question_functions.h"
+
+namespace horde {
+namespace {
+
+// A validated parameter value as core's plain data.
+ParamValue param_value(const Spec& s) {
+  switch (s.kind()) {
+    case Spec::Kind::boolean: return s.as_bool();
+    case Spec::Kind::integer: return s.as_int();
+    case Spec::Kind::real: return s.as_number();
+    case Spec::Kind::string: return s.as_string();
+    case Spec::Kind::list: {
+      const auto& items = s.items();
+      bool numbers = true, strings = true;
+      for (const auto& item : items) {
+        numbers = numbers && item.is_number();
+        strings = strings && item.is_string();
+      }
+      if (!items.empty() && items.front().is_map()) {
+        std::vector<Params> records;
+        for (const auto& item : items) {
+          Params p;
+          for (const auto& e : item.entries()) p.set(e.key, param_value(e.value));
+          records.push_back(std::move(p));
+        }
+        return records;
+      }
+      if (strings && !items.empty()) {
+        std::vector<std::string> out;
+        for (const auto& item : items) out.push_back(item.as_string());
+        return out;
+      }
+      std::vector<double> out;
+      if (numbers)
+        for (const auto& item : items) out.push_back(item.as_number());
+      return out;
+    }
+    default: return std::string(s.describe());
+  }
+}
+
+// The parameters of a `{type: ..., ...}` map (every key but `type`).
+Params params_of(const Spec& map) {
+  Params p;
+  for (const auto& e : map.entries())
+    if (e.key != "type") p.set(e.key, param_value(e.value));
+  return p;
+}
+
+std::string type_of(const Spec& map) {
+  const Spec* t = map.find("type");
+  return t && t->is_string() ? t->as_string() : std::string();
+}
+
+class Compiler {
+ public:
+  Compiler(const Spec& config, std::shared_ptr<LuaState> lua, Diagnostics& diagnostics)
+      : config_(config), lua_(std::move(lua)), diagnostics_(diagnostics) {}
+
+  CompiledHorde run() {
+    CompiledHorde out;
+    const Spec* env_spec = config_.find("environment");
+    out.environment = build_environment(*env_spec, KeyPath().key("environment"), diagnostics_);
+    if (!out.environment) return out;
+    for (const auto& n : out.environment->signals().names()) add_name(n);
+    add_name("reward");
+    add_name("discount");
+    first_derived_ = names_.size();
+    if (const Spec* run = config_.find("run")) out.run = read_run_settings(*run);
+    declare_signals();
+    declare_features();
+    declare_policies();
+    declare_demons();
+    if (diagnostics_.has_errors()) return out;
+    bind_lua(out);
+    try {
+      out.model = std::make_unique<HordeModel>(std::move(blueprint_), out.environment->signals(),
+                                               out.environment->num_actions());
+    } catch (const ModelErrors& errors) {
+      for (const auto& e : errors.errors()) report_model_error(e);
+      return out;
+    }
+    out.lua = lua_;
+    out.derived_signals = names_.size() - first_derived_;
+    return out;
+  }
+
+ private:
+  void add_name(const std::string& n) {
+    index_.emplace(n, static_cast<Index>(names_.size()));
+    names_.push_back(n);
+  }
+
+  SignalLookup lookup() const {
+    return [this](const std::string& name) -> Index {
+      auto it = index_.find(name);
+      if (it == index_.end()) throw std::invalid_argument("unknown signal '" + name + "'");
+      return it->second;
+    };
+  }
+
+  // A derived signal for `decl`, named `name` (already unique).
+  void add_signal(SignalDecl decl) {
+    add_name(decl.name);
+    blueprint_.signals.push_back(std::move(decl));
+  }
+
+  // The signal a function slot reads: constants, names, built-ins and Lua functions. Equal
+  // slots (same canonical text, or the same Lua identity) share one signal.
+  std::string slot_signal(const Spec& slot, const KeyPath& path, const SignalFunctionTable& table,
+                          const std::string& preferred_name = "") {
+    if (slot.is_string()) return slot.as_string();
+    std::string key;
+    if (slot.is_number()) {
+      key = "#" + print_flow(slot);
+    } else if (slot.is_function()) {
+      key = "lua:" + slot.as_function()->identity;
+    } else {
+      key = "fn:" + print_flow(slot);
+    }
+    if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    std::string name = preferred_name.empty() ? (slot.is_number() ? key : path.str()) : preferred_name;
+    if (index_.count(name)) name = key;  // e.g. two demons' slots happen to share a path
+    shared_[key] = name;
+    if (slot.is_number()) {
+      add_signal({name, slot.as_number(), nullptr});
+    } else if (slot.is_function()) {
+      lua_signals_.emplace_back(blueprint_.signals.size(), slot.as_function());
+      add_signal({name, std::nullopt, nullptr});  // the function is bound once every name is known
+    } else {
+      const std::string type = type_of(slot);
+      const auto* entry = table.find(type);
+      if (!entry) {
+        diagnostics_.error(slot.location(), path, "unknown " + table.what() + " type '" + type + "'")
+            .suggest(type, table.names());
+        return name;
+      }
+      try {
+        add_signal({name, std::nullopt, entry->build(params_of(slot), lookup())});
+      } catch (const std::exception& e) {
+        diagnostics_.error(slot.location(), path, e.what());
+      }
+    }
+    return name;
+  }
+
+  void declare_signals() {
+    const Spec* signals = config_.find("signals");
+    if (!signals) return;
+    for (const auto& e : signals->entries())
+      slot_signal(e.value, KeyPath().key("signals").key(e.key), question_functions(), e.key);
+  }
+
+  std::string add_feature(const std::string& name, const Spec& spec, const KeyPath& path) {
+    const std::string key = print_flow(spec);
+    if (auto it = shared_features_.find(key); it != shared_features_.end()) return it->second;
+    const std::string type = type_of(spec);
+    const auto* entry = feature_map_types().find(type);
+    if (!entry) {
+      diagnostics_.error(spec.location(), path, "unknown feature map type '" + type + "'")
+          .suggest(type, feature_map_types().names());
+      return name;
+    }
+    try {
+      blueprint_.features.push_back({name, entry->build(params_of(spec), lookup(), names_.size())});
+      shared_features_[key] = name;
+    } catch (const std::exception& e) {
+      diagnostics_.error(spec.location(), path, e.what());
+    }
+    return name;
+  }
+
+  void declare_features() {
+    const Spec* features = config_.find("features");
+    if (!features) return;
+    for (const auto& e : features->entries()) add_feature(e.key, e.value, KeyPath().key("features").key(e.key));
+  }
+
+  std::string add_policy(const std::string& name, const Spec& spec, const KeyPath& path) {
+    const std::string key = spec.is_function() ? "lua:" + spec.as_function()->identity : print_flow(spec);
+    if (auto it = shared_policies_.find(key); it != shared_policies_.end()) return it->second;
+    shared_policies_[key] = name;
+    if (spec.is_function()) {
+      PolicyDecl d;
+      d.name = name;
+      d.kind = PolicyKind::function;
+      lua_policies_.emplace_back(blueprint_.policies.size(), spec.as_function());
+      blueprint_.policies.push_back(std::move(d));
+      return name;
+    }
+    const std::string type = type_of(spec);
+    const auto* entry = policy_types().find(type);
+    if (!entry) {
+      diagnostics_.error(spec.location(), path, "unknown policy type '" + type + "'").suggest(type, policy_types().names());
+      return name;
+    }
+    PolicyDecl d = entry->build(params_of(spec));
+    d.name = name;
+    blueprint_.policies.push_back(std::move(d));
+    return name;
+  }
+
+  void declare_policies() {
+    const Spec* policies = config_.find("policies");
+    if (!policies) return;
+    for (const auto& e : policies->entries()) add_policy(e.key, e.value, KeyPath().key("policies").key(e.key));
+  }
+
+  // A policy slot: a declared name, or an inline policy (named by its path).
+  std::string policy_ref(const Spec& slot, const KeyPath& path) {
+    if (slot.is_string()) return slot.as_string();
+    return add_policy(path.str(), slot, path);
+  }
+
+  std::string feature_ref(const Spec& slot, const KeyPath& path) {
+    if (slot.is_string()) return slot.as_string();
+    return add_feature(path.str(), slot, path);
+  }
+
+  void declare_demons() {
+    const Spec* demons = config_.find("demons");
+    if (!demons) return;
+    std::string behaviour;
+    std::string behaviour_demon;
+    for (const Spec& d : demons->items()) {
+      DemonDecl decl;
+      decl.name = d.find("name")->as_string();
+      decl.origin = d.location().str();
+      const KeyPath path = KeyPath().key("demons").key(decl.name);
+      const Spec& learner = *d.find("learner");
+      const std::string type = type_of(learner);
+      const auto* entry = learner_types().find(type);
+      if (!entry) {
+        diagnostics_.error(learner.location(), path.key("learner"), "unknown learner type '" + type + "'")
+            .suggest(type, learner_types().names());
+        continue;
+      }
+      entry->build(params_of(learner), decl);
+      const Spec& q = *d.find("question");
+      const Spec& a = *d.find("answer");
+      const bool own_target = decl.learner == LearnerKind::greedy_gq || decl.learner == LearnerKind::off_pac;
+      const std::string target = policy_ref(*q.find("target"), path.key("question").key("target"));
+      if (!own_target) decl.target = target;
+      else check_own_target(decl, *q.find("target"), path.key("question").key("target"));
+      decl.gamma = slot_signal(*q.find("gamma"), path.key("question").key("gamma"), question_functions());
+      decl.reward = slot_signal(*q.find("r"), path.key("question").key("r"), question_functions());
+      decl.z = slot_signal(*q.find("z"), path.key("question").key("z"), question_functions());
+      decl.interest = slot_signal(*a.find("interest"), path.key("answer").key("interest"), answer_functions());
+      decl.lambda = slot_signal(*a.find("lambda"), path.key("answer").key("lambda"), answer_functions());
+      decl.features = feature_ref(*a.find("features"), path.key("answer").key("features"));
+      const Spec& b = *a.find("behaviour");
+      const std::string behaviour_here = policy_ref(b, path.key("answer").key("behaviour"));
+      if (behaviour.empty()) {
+        behaviour = behaviour_here;
+        behaviour_demon = decl.name;
+      } else if (behaviour_here != behaviour) {
+        diagnostics_.error(b.location(), path.key("answer").key("behaviour"),
+                           "behaviour '" + behaviour_here + "' differs from '" + behaviour + "' of demon '" +
+                               behaviour_demon +
+                               "': all demons learn from one stream of experience, chosen by one behaviour policy");
+      }
+      blueprint_.demons.push_back(std::move(decl));
+    }
+    blueprint_.behaviour = behaviour;
+  }
+
+  // A greedy_gq / off_pac demon learns its own target: the config must say so.
+  void check_own_target(const DemonDecl& decl, const Spec& slot, const KeyPath& path) {
+    const PolicyDecl* p = nullptr;
+    const std::string name = slot.is_string() ? slot.as_string() : path.str();
+    for (const auto& q : blueprint_.policies)
+      if (q.name == name) p = &q;
+    const bool greedy = decl.learner == LearnerKind::greedy_gq;
+    const bool ok = p && p->demon == decl.name &&
+                    (greedy ? p->kind == PolicyKind::greedy
+                            : (p->kind == PolicyKind::gibbs || p->kind == PolicyKind::perturbed_gibbs));
+    if (!ok)
+      diagnostics_.error(slot.location(), path,
+                         std::string("a ") + learner_kind_name(decl.learner) +
+                             " demon learns its own target policy: write {type: " + (greedy ? "greedy" : "gibbs") +
+                             ", demon: " + decl.name + "}");
+  }
+
+  void bind_lua(CompiledHorde& out) {
+    if (lua_signals_.empty() && lua_policies_.empty()) return;
+    auto view = std::make_shared<LuaSignalView>(lua_, names_);
+    for (auto& [k, f] : lua_signals_) blueprint_.signals[k].function = std::make_shared<LuaSignalFunction>(f, view);
+    for (auto& [k, f] : lua_policies_) blueprint_.policies[k].function = std::make_shared<LuaPolicyFunction>(f, view);
+    out.view = view;
+  }
+
+  void report_model_error(const ModelError& e) {
+    KeyPath path;
+    const Spec* node = &config_;
+    if (e.item.rfind("demon '", 0) == 0) {
+      path = KeyPath().key("demons").key(e.name);
+    } else if (e.item.rfind("policy '", 0) == 0) {
+      path = KeyPath().key("policies").key(e.name);
+    } else if (e.item.rfind("feature map '", 0) == 0) {
+      path = KeyPath().key("features").key(e.name);
+    }
+    if (!e.field.empty() && e.field != "name") {
+      std::string err;
+      if (auto field = KeyPath::parse(e.field, &err))
+        for (const auto& s : field->segments()) path = path.key(s.key);
+    }
+    for (KeyPath p = path; !p.empty(); p = p.parent())
+      if (const Spec* found = config_.at(p)) {
+        node = found;
+        break;
+      }
+    diagnostics_.error(node->location(), path, e.message);
+  }
+
+  const Spec& config_;
+  std::shared_ptr<LuaState> lua_;
+  Diagnostics& diagnostics_;
+  HordeBlueprint blueprint_;
+  std::vector<std::string> names_;
+  std::map<std::string, Index> index_;
+  std::size_t first_derived_ = 0;
+  std::map<std::string, std::string> shared_, shared_features_, shared_policies_;
+  std::vector<std::pair<std::size_t, std::shared_ptr<const LuaFunction>>> lua_signals_, lua_policies_;
+};
+
+}  // namespace
+
+std::unique_ptr<Environment> build_environment(const Spec& environment, const KeyPath& path, Diagnostics& diagnostics) {
+  const std::string type = type_of(environment);
+  const auto* entry = environment_types().find(type);
+  if (!entry) {
+    diagnostics.error(environment.location(), path, "unknown environment type '" + type + "'")
+        .suggest(type, environment_types().names());
+    return nullptr;
+  }
+  try {
+    return entry->build(params_of(environment));
+  } catch (const std::exception& e) {
+    diagnostics.error(environment.location(), path, e.what());
+    return nullptr;
+  }
+}
+
+RunSettings read_run_settings(const Spec& run) {
+  RunSettings s;
+  auto integer = [&](const Spec* node, const char* key, std::uint64_t fallback) {
+    const Spec* v = node ? node->find(key) : nullptr;
+    return v && v->is_int() ? static_cast<std::uint64_t>(v->as_int()) : fallback;
+  };
+  s.steps = integer(&run, "steps", s.steps);
+  s.episodes = integer(&run, "episodes", s.episodes);
+  s.seed = integer(&run, "seed", s.seed);
+  s.threads = static_cast<std::size_t>(integer(&run, "threads", s.threads));
+  const Spec* log = run.find("log");
+  s.log_interval = integer(log, "interval", s.log_interval);
+  if (const Spec* metrics = log ? log->find("metrics") : nullptr; metrics && metrics->is_list())
+    for (const auto& m : metrics->items()) s.metrics.push_back(m.as_string());
+  if (const Spec* record = run.find("record")) {
+    if (const Spec* f = record->find("folder"); f && f->is_string()) s.runs_folder = f->as_string();
+    if (const Spec* t = record->find("trajectory"); t && t->is_bool()) s.record_trajectory = t->as_bool();
+  }
+  return s;
+}
+
+CompiledHorde compile_horde(const Spec& config, std::shared_ptr<LuaState> lua, Diagnostics& diagnostics) {
+  return Compiler(config, std::move(lua), diagnostics).run();
+}
+
+}  // namespace horde

@@ -1,0 +1,126 @@
+#include "dsl/lua/lua_signal_function.h"
+
+#include <lua.hpp>
+
+#include <stdexcept>
+
+#include "dsl/lua/lua_state.h"
+#include "dsl/lua/protected_call.h"
+
+namespace horde {
+namespace {
+
+// __index of the view: upvalue 1 maps names to 0-based slots; the userdata holds the values.
+int view_index(lua_State* L) {
+  const double* const* current = static_cast<const double* const*>(lua_touserdata(L, 1));
+  if (lua_type(L, 2) != LUA_TSTRING) return luaL_error(L, "signals are read by name (s.name), not by %s", luaL_typename(L, 2));
+  lua_pushvalue(L, 2);
+  if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNUMBER)
+    return luaL_error(L, "unknown signal '%s'", lua_tostring(L, 2));
+  const lua_Integer slot = lua_tointeger(L, -1);
+  lua_pushnumber(L, (*current)[slot]);
+  return 1;
+}
+
+int view_newindex(lua_State* L) { return luaL_error(L, "signals are read-only (s.%s = ...)", lua_tostring(L, 2)); }
+
+std::string where(const LuaFunction& f) {
+  std::string at = f.defined_at.str();
+  return "Lua function" + (at.empty() ? std::string() : " at " + at);
+}
+
+[[noreturn]] void fail(const LuaFunction& f, const LuaFailure& failure) {
+  std::string message = where(f) + ": " + failure.message;
+  if (!failure.traceback.empty()) message += "\n" + failure.traceback;
+  throw std::runtime_error(message);
+}
+
+}  // namespace
+
+LuaSignalView::LuaSignalView(std::shared_ptr<LuaState> state, const std::vector<std::string>& names)
+    : state_(std::move(state)) {
+  lua_State* L = state_->get();
+  current_ = static_cast<const double**>(lua_newuserdatauv(L, sizeof(const double*), 0));
+  *current_ = nullptr;
+  lua_createtable(L, 0, 3);  // metatable
+  lua_createtable(L, 0, static_cast<int>(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    lua_pushinteger(L, static_cast<lua_Integer>(k));
+    lua_setfield(L, -2, names[k].c_str());
+  }
+  lua_pushcclosure(L, view_index, 1);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, view_newindex);
+  lua_setfield(L, -2, "__newindex");
+  lua_pushstring(L, "horde signals");
+  lua_setfield(L, -2, "__metatable");
+  lua_setmetatable(L, -2);
+  ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
+}
+
+LuaSignalView::~LuaSignalView() {
+  if (ref_ >= 0) luaL_unref(state_->get(), LUA_REGISTRYINDEX, ref_);
+}
+
+void LuaSignalView::set(std::span<const double> values) const noexcept { *current_ = values.data(); }
+
+void LuaSignalView::push() const { lua_rawgeti(state_->get(), LUA_REGISTRYINDEX, ref_); }
+
+LuaSignalFunction::LuaSignalFunction(std::shared_ptr<const LuaFunction> function,
+                                     std::shared_ptr<const LuaSignalView> view)
+    : function_(std::move(function)), view_(std::move(view)) {}
+
+double LuaSignalFunction::evaluate(std::span<const double> signals) const {
+  LuaState& lua = view_->state();
+  lua_State* L = lua.get();
+  view_->set(signals);
+  function_->push(L);
+  view_->push();
+  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, *failure);
+  int is_number = 0;
+  const double value = lua_tonumberx(L, -1, &is_number);
+  if (!is_number) {
+    const std::string got = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    throw std::runtime_error(where(*function_) + ": returned " + got + ", expected a number");
+  }
+  lua_pop(L, 1);
+  return value;
+}
+
+std::string LuaSignalFunction::describe() const { return where(*function_); }
+
+LuaPolicyFunction::LuaPolicyFunction(std::shared_ptr<const LuaFunction> function,
+                                     std::shared_ptr<const LuaSignalView> view)
+    : function_(std::move(function)), view_(std::move(view)) {}
+
+void LuaPolicyFunction::probabilities(std::span<const double> signals, std::span<Real> probs) const {
+  LuaState& lua = view_->state();
+  lua_State* L = lua.get();
+  view_->set(signals);
+  function_->push(L);
+  view_->push();
+  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, *failure);
+  if (!lua_istable(L, -1)) {
+    const std::string got = luaL_typename(L, -1);
+    lua_pop(L, 1);
+    throw std::runtime_error(where(*function_) + ": returned " + got + ", expected a list of " +
+                             std::to_string(probs.size()) + " probabilities");
+  }
+  const lua_Integer n = static_cast<lua_Integer>(luaL_len(L, -1));
+  if (n != static_cast<lua_Integer>(probs.size())) {
+    lua_pop(L, 1);
+    throw std::runtime_error(where(*function_) + ": returned " + std::to_string(n) + " probabilities, expected " +
+                             std::to_string(probs.size()) + " (one per action)");
+  }
+  for (lua_Integer a = 1; a <= n; ++a) {
+    lua_rawgeti(L, -1, a);
+    probs[static_cast<std::size_t>(a - 1)] = static_cast<Real>(lua_tonumber(L, -1));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+}
+
+std::string LuaPolicyFunction::describe() const { return where(*function_); }
+
+}  // namespace horde
