@@ -59,7 +59,7 @@ const SignalFunctionTable& answer_functions() {
 const FeatureMapTable& feature_map_types() {
   static const FeatureMapTable table = [] {
     FeatureMapTable t("feature map");
-    ParamSpec variables{"variables", ParamSpec::Type::records, "the tiled signals, each with its range", true};
+    ParamSpec variables = typed_param("variables", ParamSpec::Type::records, "the tiled signals, each with its range", true);
     variables.fields = {signal_param("signal", "the signal"), required(number_param("min", "lower end of the range")),
                         required(number_param("max", "upper end of the range")),
                         bounded(integer_param("resolution", "tiles across the range", 8), 1, std::nullopt),
@@ -72,7 +72,7 @@ const FeatureMapTable& feature_map_types() {
             boolean_param("joint", "tile all variables jointly instead of each on its own", false),
             boolean_param("count_collisions", "count hashing collisions (8 bytes per feature)", false)},
            build_tile_coder});
-    ParamSpec signals{"signals", ParamSpec::Type::signals, "the signals used as feature values", true};
+    ParamSpec signals = typed_param("signals", ParamSpec::Type::signals, "the signals used as feature values", true);
     t.add({"dense", "signals used directly as feature values", {signals, boolean_param("bias", "append a constant 1", false)},
            [](const Params& p, const SignalLookup& lookup, std::size_t n) -> std::shared_ptr<const FeatureMap> {
              DenseFeaturesConfig c;
@@ -87,7 +87,7 @@ const FeatureMapTable& feature_map_types() {
            [](const Params& p, const SignalLookup& lookup, std::size_t) -> std::shared_ptr<const FeatureMap> {
              return std::make_shared<OneHotFeatureMap>(lookup(p.text("signal")), static_cast<Index>(p.integer("size")));
            }});
-    ParamSpec values{"values", ParamSpec::Type::numbers, "the rows, flattened row after row", true};
+    ParamSpec values = typed_param("values", ParamSpec::Type::numbers, "the rows, flattened row after row", true);
     t.add({"table", "explicit feature rows selected by a state-index signal (e.g. Baird's features)",
            {signal_param("signal", "the state index"),
             bounded(required(integer_param("width", "features per row")), 1, std::nullopt), values},

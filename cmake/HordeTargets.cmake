@@ -8,17 +8,22 @@ function(horde_glob_sources var dir)
   set(${var} ${found} PARENT_SCOPE)
 endfunction()
 
-# horde_add_tests(NAME DIR LIBS...): one GoogleTest executable NAME from DIR/*_test.cpp,
-# each test registered with ctest under the label NAME.
-function(horde_add_tests name dir)
+# horde_add_tests(LABEL DIR LIBS...): one GoogleTest executable per DIR/*_test.cpp (so each unit
+# builds and links on its own), named <stem> or <stem>_<LABEL suffix>, each test case registered
+# with ctest under the label LABEL.
+function(horde_add_tests label dir)
   file(GLOB found CONFIGURE_DEPENDS "${dir}/*_test.cpp")
   list(SORT found)
-  if(NOT found)
-    return()
-  endif()
-  add_executable(${name} ${found})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${name} DISCOVERY_TIMEOUT 60
-                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  foreach(src ${found})
+    get_filename_component(stem ${src} NAME_WE)
+    set(target ${stem})
+    if(TARGET ${target})
+      set(target ${stem}_${label})
+    endif()
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
 endfunction()

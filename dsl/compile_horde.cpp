@@ -59,6 +59,15 @@ Params params_of(const Spec& map) {
   return p;
 }
 
+// The same, with the registered defaults of parameters the map leaves out (a spec that has
+// not been validated yet, e.g. when the environment's signal names are needed for validation).
+Params params_of(const Spec& map, const std::vector<ParamSpec>& specs) {
+  Params p = params_of(map);
+  for (const auto& spec : specs)
+    if (!p.has(spec.name) && spec.fallback) p.set(spec.name, *spec.fallback);
+  return p;
+}
+
 std::string type_of(const Spec& map) {
   const Spec* t = map.find("type");
   return t && t->is_string() ? t->as_string() : std::string();
@@ -346,7 +355,7 @@ std::unique_ptr<Environment> build_environment(const Spec& environment, const Ke
     return nullptr;
   }
   try {
-    return entry->build(params_of(environment));
+    return entry->build(params_of(environment, entry->params));
   } catch (const std::exception& e) {
     diagnostics.error(environment.location(), path, e.what());
     return nullptr;

@@ -1,0 +1,179 @@
+// The `horde` program end to end: shipped configs run and learn, run folders hold their
+// records, bad input exits 2 with FILE:LINE:COL messages and writes only the error report,
+// a recorded run replays bit-identically, and results do not depend on --threads.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Result horde(const std::string& args) {
+  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+std::string config(const std::string& name) { return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name; }
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh temporary folder per test.
+class HordeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("horde_cli_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+// The "demons" array of summary.json (everything but timings).
+std::string demons_of(const std::string& summary) { return summary.substr(summary.find("\"demons\"")); }
+
+double number_after(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\": ");
+  EXPECT_NE(at, std::string::npos) << key;
+  return std::stod(text.substr(at + key.size() + 4));
+}
+
+TEST_F(HordeCli, RunWritesACompleteRecord) {
+  const Result r = horde("run " + config("random_walk.yaml") + " --quiet --out " + at("run"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("results: " + at("run")), std::string::npos) << r.out;
+  for (const char* f : {"config.yaml", "overrides.txt", "meta.json", "metrics.csv", "summary.json", "status.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  EXPECT_NE(read(dir_ / "run/status.json").find("\"status\": \"done\""), std::string::npos);
+  const std::string meta = read(dir_ / "run/meta.json");
+  for (const char* key : {"git_commit", "git_dirty", "seed", "host", "compiler", "build_type", "config_hash"})
+    EXPECT_NE(meta.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  const std::string metrics = read(dir_ / "run/metrics.csv");
+  EXPECT_EQ(metrics.rfind("step,demon,metric,value\n", 0), 0u);
+  EXPECT_NE(metrics.find("\n20000,v_target,prediction,"), std::string::npos);
+}
+
+TEST_F(HordeCli, ExistingRunFolderIsNeverOverwritten) {
+  fs::create_directories(dir_ / "taken");
+  std::ofstream(dir_ / "taken/keep.txt") << "precious";
+  const Result r = horde("run " + config("random_walk.yaml") + " --quiet --out " + at("taken"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("refusing to overwrite"), std::string::npos) << r.out;
+  EXPECT_EQ(read(dir_ / "taken/keep.txt"), "precious");
+}
+
+TEST_F(HordeCli, BadConfigExitsTwoAndWritesOnlyTheErrorReport) {
+  std::ofstream(at("bad.yaml")) << "environment: {type: random_walk}\n"
+                                   "features: {t: {type: one_hot, signal: state, size: 9}}\n"
+                                   "policies: {b: {type: uniform}}\n"
+                                   "demons:\n"
+                                   "  - name: d\n"
+                                   "    learner: {type: td, alpha: -1}\n"
+                                   "    question: {target: b, gamma: 1.5, r: rewrd}\n"
+                                   "    answer: {behaviour: b, features: t, lamda: 0.5}\n";
+  const Result r = horde("run " + at("bad.yaml") + " --quiet --out " + at("run"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(at("bad.yaml") + ":6:"), std::string::npos) << r.out;  // alpha, with its line
+  EXPECT_NE(r.out.find(":7:"), std::string::npos) << r.out;                     // gamma and r
+  EXPECT_NE(r.out.find("did you mean 'lambda'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("did you mean 'reward'"), std::string::npos) << r.out;
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir_ / "run")) files.push_back(e.path().filename().string());
+  EXPECT_EQ(files, std::vector<std::string>{"errors.txt"});
+}
+
+TEST_F(HordeCli, BadCommandLinesExitTwo) {
+  EXPECT_EQ(horde("frobnicate").status, 2);
+  EXPECT_EQ(horde("run").status, 2);
+  const Result threads = horde("run " + config("random_walk.yaml") + " --threads zero");
+  EXPECT_EQ(threads.status, 2);
+  EXPECT_NE(threads.out.find("--threads: expected an integer >= 1, got 'zero'"), std::string::npos) << threads.out;
+  const Result missing = horde("check " + at("nowhere.yaml"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("nowhere.yaml"), std::string::npos) << missing.out;
+}
+
+TEST_F(HordeCli, PrintConfigRoundTripsAndDiffShowsOverrides) {
+  const Result printed = horde("print-config " + config("mountain_car.yaml"));
+  ASSERT_EQ(printed.status, 0) << printed.out;
+  std::ofstream(at("printed.yaml")) << printed.out;
+  const Result again = horde("print-config " + at("printed.yaml"));
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(again.out, printed.out);
+  const Result provenance = horde("print-config " + config("mountain_car.yaml") + " run.seed=7 --provenance");
+  EXPECT_NE(provenance.out.find("seed: 7  # override #1 `run.seed=7`"), std::string::npos) << provenance.out;
+  const Result diff = horde("diff " + config("mountain_car.yaml") + " " + at("printed.yaml"));
+  EXPECT_EQ(diff.out, "no differences\n");
+  std::ofstream(at("other.yaml")) << "include: [" << config("mountain_car.yaml") << "]\nrun: {seed: 2}\n";
+  const Result changed = horde("diff " + config("mountain_car.yaml") + " " + at("other.yaml"));
+  EXPECT_NE(changed.out.find("~ run.seed: 1 -> 2"), std::string::npos) << changed.out;
+}
+
+TEST_F(HordeCli, ListShowsEveryRegistry) {
+  const Result r = horde("list");
+  ASSERT_EQ(r.status, 0);
+  for (const char* name : {"greedy_gq", "off_pac", "emphatic_td", "perturbed_gibbs", "tile_coder", "timescale",
+                           "mountain_car", "replay"})
+    EXPECT_NE(r.out.find(std::string("  ") + name + ":"), std::string::npos) << name;
+}
+
+TEST_F(HordeCli, GreedyGqLearnsMountainCar) {
+  const Result r = horde("run " + config("mountain_car.yaml") + " --quiet --out " + at("run"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string summary = read(dir_ / "run/summary.json");
+  // A uniformly random policy needs thousands of steps (it mostly hits the 2000-step limit).
+  EXPECT_LT(number_after(summary, "mean_episode_steps_last_tenth"), 400) << summary;
+}
+
+TEST_F(HordeCli, NextingHordeOfFiveHundredDemons) {
+  const Result one = horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 1 --out " + at("one"));
+  ASSERT_EQ(one.status, 0) << one.out;
+  EXPECT_NE(one.out.find("520 demons"), std::string::npos) << one.out;
+  const Result two = horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 2 --out " + at("two"));
+  ASSERT_EQ(two.status, 0) << two.out;
+  EXPECT_EQ(demons_of(read(dir_ / "one/summary.json")), demons_of(read(dir_ / "two/summary.json")));
+  EXPECT_TRUE(fs::exists(dir_ / "one/lua/nexting.lua"));  // the Lua config is kept with the run
+}
+
+TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
+  const Result online = horde("run " + config("mountain_car.yaml") +
+                              " run.episodes=20 run.record.trajectory=true --quiet --out " + at("online"));
+  ASSERT_EQ(online.status, 0) << online.out;
+  ASSERT_TRUE(fs::exists(dir_ / "online/experience.hxp"));
+  // The same demons, learning offline from the recording.
+  std::ofstream(at("replay.yaml")) << "include: [" << config("mountain_car.yaml") << "]\n"
+                                   << "environment: {type: replay, file: " << at("online/experience.hxp") << "}\n"
+                                   << "run: {episodes: 0, steps: 0}\n";
+  std::ofstream(at("replay.yaml"), std::ios::app);
+  const Result offline = horde("run " + at("replay.yaml") + " ~environment.step_limit --quiet --out " + at("offline"));
+  ASSERT_EQ(offline.status, 0) << offline.out;
+  EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
+}
+
+}  // namespace
