@@ -131,14 +131,9 @@ class Compiler {
   std::string slot_signal(const Spec& slot, const KeyPath& path, const SignalFunctionTable& table,
                           const std::string& preferred_name = "") {
     if (slot.is_string()) return slot.as_string();
-    std::string key;
-    if (slot.is_number()) {
-      key = "#" + print_flow(slot);
-    } else if (slot.is_function()) {
-      key = "lua:" + slot.as_function()->identity;
-    } else {
-      key = "fn:" + print_flow(slot);
-    }
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+    std::string key = slot.is_number() ? "#" : slot.is_function() ? "lua:" : "fn:";
+    key.append(slot.is_function() ? slot.as_function()->identity : print_flow(slot));
     if (auto it = shared_.find(key); it != shared_.end()) return it->second;
     std::string name = preferred_name.empty() ? (slot.is_number() ? key : path.str()) : preferred_name;
     if (index_.count(name)) name = key;  // e.g. two demons' slots happen to share a path

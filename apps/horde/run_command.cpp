@@ -13,6 +13,7 @@
 #include "apps/horde/load_horde.h"
 #include "apps/horde/progress.h"
 #include "apps/horde/run_record.h"
+#include "apps/horde/soccer_run.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
 #include "core/rng.h"
@@ -150,6 +151,7 @@ int run_command(const CommandLine& c) {
   if (!c.resume.empty())
     throw UsageError("--resume: this build records no checkpoints yet, so there is nothing to resume from");
   const std::string& path = c.positional[0];
+  if (is_soccer_match_file(path)) return run_soccer_match(c);
   LoadedHorde loaded = load_horde(path, c.overrides, true);
   RunSettings run = loaded.config.ok() ? loaded.compiled.run : RunSettings{};
   if (!loaded.ok()) {

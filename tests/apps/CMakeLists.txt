@@ -8,5 +8,5 @@ foreach(src ${HORDE_APP_TESTS})
   target_compile_definitions(${stem} PRIVATE HORDE_BINARY="$<TARGET_FILE:horde>"
                                              HORDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${stem} horde)
-  gtest_discover_tests(${stem} PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${stem} PROPERTIES LABELS apps DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

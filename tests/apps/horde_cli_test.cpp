@@ -176,4 +176,16 @@ TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
   EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
 }
 
+TEST_F(HordeCli, SoccerMatchSeriesPrintsWinsDrawsLosses) {
+  const std::string match = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/match_3v3.yaml";
+  const Result r = horde("run " + match + " games=2 seed=1 --out " + at("match"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("W/D/L [0-9]+/[0-9]+/[0-9]+  goal difference"))) << r.out;
+  const std::string summary = read(dir_ / "match/summary.json");
+  EXPECT_EQ(number_after(summary, "games"), 2);
+  const Result bad = horde("run " + match + " gamez=2 --out " + at("bad"));
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("gamez"), std::string::npos) << bad.out;
+}
+
 }  // namespace

@@ -1,0 +1,14 @@
+# 3 vs 3: our hand-tuned role assignment against the marking team (one of the two
+# strongest scripted opponents, see soccer/README.md). Run: horde-soccer-match configs/soccer/match_3v3.yaml games=100 seed=1
+sim: configs/soccer/sim.yaml
+left: hand_tuned
+right: marker
+team_size: 3
+games: 200
+seed: 1
+# Paper's state variables: teammates by uniform number n_start..n_end, m_max nearest opponents.
+# 3 + 3 (n_end - n_start + 1) + 2 m_max variables = 18 (active tiles at 16 tilings: 288 + bias).
+state_variables:
+  n_start: 1
+  n_end: 3
+  m_max: 3

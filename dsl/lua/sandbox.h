@@ -1,0 +1,15 @@
+// The Lua sandbox of Horde configs: only the safe base functions and the string, table,
+// math and utf8 libraries. os, io, debug, package, require, dofile, loadfile and
+// collectgarbage are replaced by stubs that fail with a clear message; load accepts text
+// only; math.randomseed needs an explicit seed and pairs() visits keys in a fixed order
+// (numbers, then strings, sorted), so that a config generates the same demons every run.
+#pragma once
+
+struct lua_State;
+
+namespace horde {
+
+// Opens the sandboxed libraries into the globals of a fresh state.
+void open_sandbox(lua_State* state);
+
+}  // namespace horde

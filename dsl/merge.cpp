@@ -1,0 +1,37 @@
+#include "dsl/merge.h"
+
+namespace horde {
+
+bool is_named_list(const Spec& spec) {
+  if (!spec.is_list() || spec.items().empty()) return false;
+  for (const Spec& item : spec.items()) {
+    if (!item.element_name()) return false;
+  }
+  return true;
+}
+
+void merge_onto(Spec& base, const Spec& overlay) {
+  if (base.is_map() && overlay.is_map()) {
+    for (const Spec::Entry& entry : overlay.entries()) {
+      if (Spec* existing = base.find(entry.key)) {
+        merge_onto(*existing, entry.value);
+      } else {
+        base.entries().push_back(entry);
+      }
+    }
+    return;
+  }
+  if (is_named_list(base) && is_named_list(overlay)) {
+    for (const Spec& item : overlay.items()) {
+      if (Spec* existing = base.find_named(*item.element_name())) {
+        merge_onto(*existing, item);
+      } else {
+        base.items().push_back(item);
+      }
+    }
+    return;
+  }
+  base = overlay;
+}
+
+}  // namespace horde

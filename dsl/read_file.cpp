@@ -1,0 +1,29 @@
+#include "dsl/read_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace horde {
+
+std::optional<std::string> read_file(const std::string& path, std::string* error) {
+  std::error_code code;
+  if (!std::filesystem::exists(path, code)) {
+    *error = "cannot read '" + path + "': no such file";
+    return std::nullopt;
+  }
+  if (std::filesystem::is_directory(path, code)) {
+    *error = "cannot read '" + path + "': it is a folder";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = "cannot read '" + path + "': permission denied or unreadable";
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace horde

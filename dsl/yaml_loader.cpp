@@ -1,0 +1,147 @@
+#include "dsl/yaml_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+
+#include "dsl/read_file.h"
+#include "dsl/yaml_scalar.h"
+
+namespace horde {
+namespace {
+
+// Converts yaml-cpp nodes to spec nodes; `locate` turns a mark into a location.
+class Converter {
+ public:
+  Converter(std::string_view text, std::function<SourceLocation(const YAML::Mark&)> locate, Diagnostics& diagnostics)
+      : text_(text), locate_(std::move(locate)), diagnostics_(diagnostics) {}
+
+  // The spec for `node`; `fallback` locates nodes whose mark yaml-cpp leaves unset.
+  Spec convert(const YAML::Node& node, const SourceLocation& fallback, const KeyPath& path) {
+    switch (node.Type()) {
+      case YAML::NodeType::Sequence: return convert_sequence(node, path);
+      case YAML::NodeType::Map: return convert_map(node, path);
+      case YAML::NodeType::Scalar: return convert_scalar(node, path);
+      default: return Spec::null(null_location(node, fallback));
+    }
+  }
+
+ private:
+  Spec convert_sequence(const YAML::Node& node, const KeyPath& path) {
+    const SourceLocation where = locate_(node.Mark());
+    Spec::List items;
+    std::size_t index = 0;
+    for (const YAML::Node& item : node) {
+      items.push_back(convert(item, where, path.index(index)));
+      ++index;
+    }
+    return Spec::list(std::move(items), where);
+  }
+
+  Spec convert_map(const YAML::Node& node, const KeyPath& path) {
+    Spec map = Spec::map({}, locate_(node.Mark()));
+    for (const auto& pair : node) {
+      const SourceLocation key_where = locate_(pair.first.Mark());
+      if (!pair.first.IsScalar()) {
+        diagnostics_.error(key_where, path, "map keys must be plain names, not lists or maps");
+        continue;
+      }
+      const std::string key = pair.first.Scalar();
+      if (const Spec::Entry* first = map.find_entry(key)) {
+        diagnostics_.error(key_where, path.key(key), "duplicate key '" + key + "'")
+            .note("first set at " + first->key_location.str());
+        continue;
+      }
+      map.entries().push_back(Spec::Entry{key, key_where, convert(pair.second, key_where, path.key(key))});
+    }
+    return map;
+  }
+
+  Spec convert_scalar(const YAML::Node& node, const KeyPath& path) {
+    SourceLocation where = locate_(node.Mark());
+    const std::string& tag = node.Tag();
+    if (tag == "?") return resolve_plain_scalar(node.Scalar(), std::move(where));
+    if (tag != "!" && tag != "tag:yaml.org,2002:str") {
+      diagnostics_.error(where, path, "unsupported YAML tag '" + tag + "' (tags are not used by Horde configs)");
+    }
+    move_to_block_content(node.Mark(), where);
+    return Spec::string(node.Scalar(), std::move(where));
+  }
+
+  // A block scalar (`|` or `>`) is located at its first content line, so that the line
+  // numbers of inline Lua code written as a block match the file.
+  void move_to_block_content(const YAML::Mark& mark, SourceLocation& where) const {
+    if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text_.size()) return;
+    const char indicator = text_[static_cast<std::size_t>(mark.pos)];
+    if (indicator != '|' && indicator != '>') return;
+    const std::size_t newline = text_.find('\n', static_cast<std::size_t>(mark.pos));
+    if (newline == std::string_view::npos) return;
+    std::size_t first = newline + 1;
+    while (first < text_.size() && text_[first] == ' ') ++first;
+    where.line += 1;
+    where.column = static_cast<int>(first - newline);
+  }
+
+  // yaml-cpp marks an implicit null (`key:` with nothing after it) at the next token; use
+  // the key's position instead unless the mark really points at a null spelling.
+  SourceLocation null_location(const YAML::Node& node, const SourceLocation& fallback) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.pos >= 0 && static_cast<std::size_t>(mark.pos) < text_.size()) {
+      const std::string_view at = text_.substr(static_cast<std::size_t>(mark.pos));
+      if (at.starts_with("~") || at.starts_with("null") || at.starts_with("Null") || at.starts_with("NULL")) {
+        return locate_(mark);
+      }
+    }
+    return fallback;
+  }
+
+  std::string_view text_;
+  std::function<SourceLocation(const YAML::Mark&)> locate_;
+  Diagnostics& diagnostics_;
+};
+
+}  // namespace
+
+std::optional<Spec> load_yaml_text(std::string_view text, const std::string& file, Diagnostics& diagnostics) {
+  auto locate = [&file](const YAML::Mark& mark) {
+    return mark.is_null() ? SourceLocation::in_file(file, 0, 0)
+                          : SourceLocation::in_file(file, mark.line + 1, mark.column + 1);
+  };
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& failure) {
+    diagnostics.error(locate(failure.mark), "YAML syntax error: " + failure.msg);
+    return std::nullopt;
+  }
+  const SourceLocation start = SourceLocation::in_file(file, 1, 1);
+  if (!root.IsDefined() || root.IsNull()) return Spec::map({}, start);
+  Converter converter(text, locate, diagnostics);
+  return converter.convert(root, start, KeyPath());
+}
+
+std::optional<Spec> load_yaml_file(const std::string& path, Diagnostics& diagnostics) {
+  std::string error;
+  std::optional<std::string> text = read_file(path, &error);
+  if (!text) {
+    diagnostics.error(SourceLocation::in_file(path, 0, 0), error);
+    return std::nullopt;
+  }
+  return load_yaml_text(*text, path, diagnostics);
+}
+
+std::optional<Spec> parse_yaml_value(std::string_view text, const SourceLocation& where, Diagnostics& diagnostics) {
+  if (text.empty()) return Spec::string("", where);
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& failure) {
+    diagnostics.error(where, "cannot parse the value '" + std::string(text) + "': " + failure.msg);
+    return std::nullopt;
+  }
+  Converter converter(text, [&where](const YAML::Mark&) { return where; }, diagnostics);
+  return converter.convert(root, where, KeyPath());
+}
+
+}  // namespace horde

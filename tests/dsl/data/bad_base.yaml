@@ -1,0 +1,4 @@
+environment:
+  type: random_walk
+  statez: 5
+demons: []

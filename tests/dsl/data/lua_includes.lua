@@ -1,0 +1,5 @@
+-- A Lua config on top of a YAML base.
+return {
+  include = {"base.yaml"},
+  run = {seed = 5},
+}

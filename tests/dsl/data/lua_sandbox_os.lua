@@ -1,0 +1,3 @@
+-- Reads the clock: not allowed.
+local seed = os.time()
+return {run = {seed = seed}}

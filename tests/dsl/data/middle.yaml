@@ -1,0 +1,5 @@
+include: base.yaml
+environment:
+  states: 9
+run:
+  seed: 2

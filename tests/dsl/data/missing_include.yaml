@@ -1,0 +1,3 @@
+include:
+  - base.yaml
+  - no_such_base.yaml

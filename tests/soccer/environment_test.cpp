@@ -1,0 +1,113 @@
+// The role-assignment environment: decisions every 100 cycles, reward pieces, goals terminal,
+// the striker's pseudo-termination, and the game loop's external roles.
+#include <gtest/gtest.h>
+
+#include "soccer/role_environment.h"
+
+namespace horde::soccer {
+namespace {
+
+TEST(RoleEnvironment, DecisionsEveryHundredCyclesWithThePapersRewardPieces) {
+  SimParams p;
+  p.clock.game_cycles = 3000;
+  RoleEnvironmentConfig c;
+  c.team_size = 5;
+  c.opponent = "marker";
+  c.variables = {1, 5, 5};
+  RoleEnvironment env(p, c);
+  int decision_points = 0, actions = 0, closed = 0, pseudo = 0, terminal = 0;
+  int last_cycle = -1;
+  while (env.advance()) {
+    const int cycle = env.game().state().cycle;
+    bool any_terminal = false;
+    for (const AgentStep& a : env.agents()) {
+      EXPECT_GE(a.slot, 1);  // the goalie never learns
+      EXPECT_LT(a.slot, 5);
+      EXPECT_EQ(a.variable_count, 28);
+      if (a.has_previous) {
+        ++closed;
+        // r = dx - 0.01 per cycle - 5 if crowded; intervals are at most 100 cycles.
+        EXPECT_NEAR(a.reward, a.pieces.ball_dx - 0.01 * a.pieces.cycles - (a.pieces.crowded ? 5 : 0), 1e-12);
+        EXPECT_LE(a.pieces.cycles, 100);
+        EXPECT_GT(a.pieces.cycles, 0);
+        pseudo += a.pseudo_terminal;
+        if (a.terminal) {
+          ++terminal;
+          any_terminal = true;
+          EXPECT_EQ(std::abs(a.z), 100);
+        } else {
+          EXPECT_EQ(a.z, 0);
+        }
+      }
+      if (a.must_act) {
+        env.act(a.slot, (a.slot * 3 + cycle / 100) % kChoosableRoles);
+        ++actions;
+      }
+    }
+    if (!any_terminal) {
+      EXPECT_EQ(cycle % 100, 0);
+      EXPECT_GT(cycle, last_cycle);
+      last_cycle = cycle;
+      ++decision_points;
+    }
+  }
+  EXPECT_EQ(decision_points, 30);
+  EXPECT_GT(actions, 30 * 2);   // most of the 4 field players decide every time
+  EXPECT_LT(actions, 30 * 4);   // ... but not the striker(s)
+  EXPECT_GT(pseudo, 0);         // somebody became striker
+  EXPECT_GT(closed, actions - 8);
+  EXPECT_TRUE(env.game().over());
+  (void)terminal;
+}
+
+TEST(RoleEnvironment, ChosenRolesAreTakenAndBadActionsRejected) {
+  SimParams p;
+  p.clock.game_cycles = 400;
+  RoleEnvironmentConfig c;
+  c.team_size = 3;
+  c.variables = {1, 3, 3};
+  RoleEnvironment env(p, c);
+  ASSERT_TRUE(env.advance());
+  ASSERT_FALSE(env.agents().empty());
+  for (const AgentStep& a : env.agents())
+    if (a.must_act) env.act(a.slot, action_of(Role::kEX1R));
+  ASSERT_TRUE(env.advance());  // next decision point at cycle 100
+  EXPECT_EQ(env.game().state().cycle, 100);
+  bool seen = false;
+  for (int k = 1; k < 3; ++k) {
+    const Role r = env.game().control(player_index(Side::kLeft, k)).role;
+    EXPECT_TRUE(r == Role::kEX1R || r == Role::kSK) << role_name(r);
+    seen |= r == Role::kEX1R;
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_THROW(env.act(1, 12), std::invalid_argument);
+  EXPECT_THROW(env.act(0, 1), std::invalid_argument);
+}
+
+TEST(RoleEnvironment, AGoalClosesEveryOpenDecisionAsTerminal) {
+  SimParams p;
+  p.clock.game_cycles = 30000;
+  RoleEnvironmentConfig c;
+  c.team_size = 3;
+  c.opponent = "swarm";
+  c.variables = {1, 3, 3};
+  RoleEnvironment env(p, c);
+  bool goal_seen = false;
+  while (!goal_seen && env.advance()) {
+    for (const AgentStep& a : env.agents()) {
+      if (a.terminal) {
+        goal_seen = true;
+        EXPECT_FALSE(a.must_act);
+        EXPECT_TRUE(a.has_previous);
+        const auto& score = env.game().referee().score;
+        EXPECT_EQ(a.z, score[0] + score[1] == 1 && score[0] == 1 ? 100 : a.z);
+        EXPECT_EQ(std::abs(a.z), 100);
+      }
+      if (a.must_act) env.act(a.slot, 4);
+    }
+  }
+  EXPECT_TRUE(goal_seen);
+}
+
+}  // namespace
+}  // namespace horde::soccer
