@@ -169,8 +169,7 @@ TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
   // The same demons, learning offline from the recording.
   std::ofstream(at("replay.yaml")) << "include: [" << config("mountain_car.yaml") << "]\n"
                                    << "environment: {type: replay, file: " << at("online/experience.hxp") << "}\n"
-                                   << "run: {episodes: 0, steps: 0}\n";
-  std::ofstream(at("replay.yaml"), std::ios::app);
+                                   << "run: {episodes: 20, steps: 0}\n";
   const Result offline = horde("run " + at("replay.yaml") + " ~environment.step_limit --quiet --out " + at("offline"));
   ASSERT_EQ(offline.status, 0) << offline.out;
   EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
