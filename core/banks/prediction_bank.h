@@ -5,9 +5,28 @@
 // by trace column: the demons of column k are the contiguous range [first[k], first[k+1]).
 // The equations are exactly those of the per-demon reference learners in core/learners/
 // (ALGORITHMS.md); tests run the same stream through both and compare every prediction.
+//
+// Two update schemes give the same numbers (to rounding):
+//  - eager: every step adds αδe to every stored trace row (the textbook loop, banked);
+//  - lazy (default): a trace row's weights lag behind. With e_k = c_k·ẽ (the trace's scale),
+//    the step's update v += αδe adds α_d δ_d c_k·ẽ_i to row i, and ẽ_i is constant until the
+//    trace reports the row (its value changes: it is in φ, falls below the threshold, is cut
+//    by the cap or cleared; or it is kRing − 1 steps old). So the true weight is
+//        v[i,d] = v̂[i,d] + ẽ_{i,k}·P_d(t_i),  P_d(h) = Σ_{s ≥ h} α_d δ_{d,s} c_{k,s},
+//    where t_i is the step at which the row was last reported (synced) and P_d(h), the update
+//    pending since step h, is kept for the steps that rows were synced at (at most kRing).
+//    A step syncs only the reported rows, reads the other rows of φ, φ' through the formula,
+//    and adds α_d δ_d c_k to each live P(h): O(reported rows + φ + kRing) rows per step, not
+//    O(trace). GTD's w has the same form (pending sums of α_w δ c), and eᵀw is kept as
+//    A_d = Σ_i ẽ_i w[i,d] over the true w: each step adds α_w δ c·Σ ẽ², changed rows add
+//    (ẽ_after − ẽ_before)·w, the correction on φ adds ẽ·Δw (recomputed exactly every
+//    kRecompute steps against rounding drift); then eᵀw = c_k·A_d.
+// Memory: weights are ZeroedArrays, so only rows that features ever touch become resident;
+// rows are padded to cache lines (and to whole pages when nearly a page: see row_stride).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -25,13 +44,20 @@ enum class PredictionKind {
   emphatic, // emphatic TD(λ): e = ρ(γλe + Mφ), M from the follow-on trace F
 };
 
+// How a bank applies αδe (same results to rounding; see the file comment).
+enum class BankUpdate {
+  lazy,   // only rows whose trace value changes are touched (default)
+  eager,  // every trace row, every step
+};
+
 struct PredictionBankParams {
   PredictionKind kind = PredictionKind::gtd;  // learner kind shared by every demon of the bank
   std::size_t memory = 0;                     // rows (features) of the shared feature map (>= 1)
   std::vector<std::size_t> column_sizes;      // demons per trace column; D = sum, K = size (each >= 1)
   std::vector<Real> alpha;                    // per demon: step size of v (> 0)
   std::vector<Real> alpha_w;                  // per demon: step size of w (>= 0; gtd only, may be empty otherwise)
-  TraceParams trace;                          // cap, threshold and kind of the shared trace
+  TraceParams trace;                          // cap, threshold and kind of every column's trace
+  BankUpdate update = BankUpdate::lazy;       // update scheme
 };
 
 // The per-step scalars of one trace column (shared by all its demons).
@@ -53,6 +79,7 @@ class PredictionBank {
   std::size_t column_of(std::size_t d) const noexcept { return column_[d]; }
   std::size_t memory() const noexcept { return memory_; }
   PredictionKind kind() const noexcept { return params_.kind; }
+  BankUpdate update_scheme() const noexcept { return params_.update; }
 
   void start_episode() noexcept;  // clears the trace (and the emphatic follow-on state)
   // One whole step for every demon: update_trace, then update_demons over [0, D).
@@ -60,35 +87,70 @@ class PredictionBank {
               const Real* reward, const Real* z);
   // Phase 1 (once per step, serial): the shared trace recursion of every column.
   void update_trace(const SparseVector& phi, const ColumnStep* steps);
-  // Phase 2 for demons [d0, d1): δ and the weight updates. Disjoint ranges may run in parallel.
+  // Phase 2 for demons [d0, d1): δ and the weight updates. Disjoint ranges may run in parallel;
+  // after each update_trace, the ranges must cover [0, D) exactly once.
   void update_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
                      const ColumnStep* steps, const Real* reward, const Real* z);
 
+  // Reads between steps (not between the two phases of one):
   void predict(const SparseVector& phi, Real* out) const noexcept;  // out[d] = v_dᵀφ for every demon
   Real predict(const SparseVector& phi, std::size_t d) const noexcept;  // v_dᵀφ for one demon
-  Real weight(std::size_t i, std::size_t d) const noexcept { return v_[i * demons_ + d]; }  // v_d[i]
-  Real correction_weight(std::size_t i, std::size_t d) const noexcept;                    // w_d[i] (0 unless gtd)
+  Real weight(std::size_t i, std::size_t d) const noexcept;             // v_d[i]
+  Real correction_weight(std::size_t i, std::size_t d) const noexcept;  // w_d[i] (0 unless gtd)
   std::span<const Real> last_delta() const noexcept { return delta_; }      // δ_d of the last update
   std::span<const Real> last_prediction() const noexcept { return pred_; }  // v_dᵀφ(S_t) before the last update
   const SharedTrace& trace() const noexcept { return trace_; }
   std::size_t resident_bytes() const;  // weight memory actually backed by pages
 
+  static constexpr std::size_t kRing = 64;         // lazy: steps of pending sums kept (a power of two)
+  static constexpr std::uint64_t kRecompute = 32;  // lazy GTD: A_d recomputed exactly every this many steps
+
  private:
+  // out[d] = Σ_p φ_p m[i_p, d] for d in [d0, d1) (m as stored).
   void sum_rows(const ZeroedArray<Real>& m, const SparseVector& phi, std::size_t d0, std::size_t d1,
-                Real* out) const noexcept;  // out[d] = Σ_i φ_i m[i, d] for d in [d0, d1)
+                Real* out) const noexcept;
+  // out[d] += the same with the true (lazy) weights m̂ + ẽ·P(t_i), leaving out the entries p of φ
+  // with skip[p] set (skip may be null).
+  void sum_true_rows(const ZeroedArray<Real>& m, const std::vector<Real>& pending, const SparseVector& phi,
+                     std::size_t d0, std::size_t d1, const std::uint8_t* skip, Real* out) const noexcept;
+  Real true_weight(const ZeroedArray<Real>& m, const std::vector<Real>& pending, std::size_t i,
+                   std::size_t d) const noexcept;  // m̂[i, d] plus its pending update
+  void eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
+                    const ColumnStep* steps, const Real* reward, const Real* z);
+  void lazy_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
+                   const ColumnStep* steps, const Real* reward, const Real* z);
+  void lazy_bookkeeping();                       // phase 1: live slots and Σ ẽ² per column
+  void rescale_pending(std::size_t d0, std::size_t d1);  // columns the trace renormalised
+  // Rows the trace reported, synced; adds their share of vᵀφ and wᵀφ while they are in cache.
+  void sync_reported_rows(std::size_t d0, std::size_t d1);
+  // δ given: eᵀw, the pending sums, the GTD corrections (and A_d following w).
+  void advance(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
+               const ColumnStep* steps);
+  void recompute_correlations(std::size_t d0, std::size_t d1);  // A_d = Σ ẽ w exactly
+  void flush() noexcept;                                  // every pending update into v̂, ŵ
+  std::size_t ring_slot(std::uint64_t step) const noexcept { return step & (kRing - 1); }
+  bool gtd() const noexcept { return params_.kind == PredictionKind::gtd; }
+  bool lazy() const noexcept { return params_.update == BankUpdate::lazy; }
 
   PredictionBankParams params_;
   std::size_t memory_;
   std::size_t demons_;
+  std::size_t stride_;               // floats from one weight row to the next (>= D, padded)
   std::vector<std::size_t> first_;   // K+1 boundaries of the column ranges
   std::vector<std::size_t> column_;  // demon -> column
-  ZeroedArray<Real> v_;              // value weights, row i at i*D
+  ZeroedArray<Real> v_;              // value weights (v̂ when lazy), row i at i*stride_
   ZeroedArray<Real> w_;              // correction weights (gtd only)
   SharedTrace trace_;
   // Per-step scratch, sized at construction (no allocation per step).
   std::vector<Real> pred_, pred_next_, delta_, ew_, wphi_, scaled_v_, scaled_w_;
   std::vector<Real> decay_, add_;           // per column, for the trace recursion
   std::vector<Real> follow_on_, rho_prev_;  // emphatic: F and ρ_{t-1} per column
+  // Lazy scheme state.
+  std::vector<Real> pending_v_, pending_w_;  // P_d(h) of v and w at slot h·stride_ (kRing slots)
+  std::vector<Real> corr_;                   // A_d = Σ ẽ w[i,d] (gtd)
+  std::vector<Real> squares_;                // per column: Σ ẽ² over the trace (gtd)
+  std::vector<std::uint64_t> live_slots_;    // slots that rows refer to after this step (with now's)
+  std::vector<std::uint64_t> used_slots_;    // slots that rows or reports refer to during this step
 };
 
 }  // namespace horde

@@ -1,197 +1,130 @@
-// Demon banks against the per-demon reference learners: the same stream of experience
-// through both, every prediction compared at every step (double build, tolerance 1e-9).
+// Demon banks against the per-demon reference learners of core/learners/: the same stream of
+// experience through both, every δ and every prediction compared at every step and every
+// weight at the end (double build, tolerance 1e-9), for each learner kind, with and without
+// a binding cap, with one and several trace columns, for both update schemes, with the
+// demons split across 1 and 2 threads of a ThreadPool.
 #include "core/banks/prediction_bank.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <memory>
 #include <vector>
 
 #include "core/check.h"
-#include "core/learners/emphatic_td.h"
-#include "core/learners/gtd_lambda.h"
-#include "core/learners/td_lambda.h"
-#include "core/rng.h"
+#include "tests/core/bank_comparison.h"
 
 namespace horde {
 namespace {
 
-constexpr std::size_t kMemory = 300;
-constexpr std::size_t kActive = 12;  // 11 moving features + a bias
+using namespace bank_test;
 
-// A feature vector that drifts like tile coding of a slowly moving state: each step a few
-// of the active indices are replaced by fresh ones; index kMemory-1 is an always-on bias.
-class DriftingFeatures {
- public:
-  explicit DriftingFeatures(std::uint64_t seed) : rng_(seed), current_(kActive) {
-    for (std::size_t k = 0; k + 1 < kActive; ++k) slots_.push_back(static_cast<Index>(rng_.below(kMemory - 1)));
-    fill();
-  }
-  const SparseVector& current() const { return current_; }
-  void advance() {
-    for (auto& s : slots_)
-      if (rng_.bernoulli(0.25)) s = static_cast<Index>(rng_.below(kMemory - 1));
-    fill();
-  }
+constexpr double kTolerance = 1e-9;
 
- private:
-  void fill() {
-    current_.clear();
-    std::vector<bool> seen(kMemory, false);
-    for (Index s : slots_)
-      if (!seen[s]) {
-        seen[s] = true;
-        current_.push(s);
+class BankMatchesReference : public testing::TestWithParam<Case> {};
+
+TEST_P(BankMatchesReference, EveryPredictionAndWeight) { compare(GetParam(), 500, 151, false, kTolerance); }
+
+INSTANTIATE_TEST_SUITE_P(AllKinds, BankMatchesReference, testing::ValuesIn(all_cases()),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(PredictionBank, ReplacingTracesAndRepeatedIndicesMatchReference) {
+  for (BankUpdate update : {BankUpdate::lazy, BankUpdate::eager}) {
+    compare({PredictionKind::gtd, {2, 3}, TraceParams{15, 1e-4, TraceKind::replacing}, update, 1, "replacing"}, 400, 97,
+            true, kTolerance);
+    compare({PredictionKind::td, {4}, TraceParams{100000, 0, TraceKind::accumulating}, update, 2, "repeated"}, 400, 97,
+            true, kTolerance);
+  }
+}
+
+TEST(PredictionBank, LongEpisodesRenormaliseTheTraceScale) {
+  // No terminations for 3000 steps: every column's scale passes 2^-40 many times, and the
+  // γλ = 0.95 column keeps rows far longer than the lazy ring of 64 steps.
+  const Case c{PredictionKind::gtd, {2, 2, 1, 2}, TraceParams{100000, 1e-10, TraceKind::accumulating}, BankUpdate::lazy,
+               1, "long"};
+  compare(c, 3000, 100000, false, kTolerance);
+}
+
+TEST(PredictionBank, ScaleRenormalisesUpwardWhenRhoExceedsOne) {
+  // One fixed state, ρ = 2, γλ = 0.9: the trace scale grows 1.8× per step and passes 2^40
+  // (replacing keeps the values bounded); the banks must still match the reference.
+  for (BankUpdate update : {BankUpdate::lazy, BankUpdate::eager}) {
+    const TraceParams trace{100, 0, TraceKind::replacing};
+    PredictionBankParams p{PredictionKind::gtd, kMemory, {2}, {0.05, 0.02}, {0.01, 0.0}, trace, update};
+    PredictionBank bank(p);
+    GTDLambda a({kMemory, 0.05, 0.01, trace}), b({kMemory, 0.02, 0.0, trace});
+    SparseVector phi(3);
+    phi.push(4);
+    phi.push(9);
+    phi.push(kMemory - 1);
+    ColumnStep s{2.0, 1.0, 0.9, 1.0, 0.9, 1.0};
+    Transition tr{2.0, 1.0, 0.9, 1.0, 0.5, 0, 0.9, 1.0};
+    const Real reward[2] = {0.5, 0.5}, z[2] = {0, 0};
+    int renormalised = 0;
+    for (int t = 0; t < 200; ++t) {
+      bank.update(phi, phi, &s, reward, z);
+      renormalised += bank.trace().renormalised(0) > 1;
+      ASSERT_NEAR(bank.last_delta()[0], a.update(phi, phi, tr), kTolerance) << t;
+      ASSERT_NEAR(bank.last_delta()[1], b.update(phi, phi, tr), kTolerance) << t;
+    }
+    EXPECT_EQ(renormalised, 8);  // 1.8^200 = 2^169.6: a renormalisation at each 2^20 passed
+    EXPECT_NEAR(bank.predict(phi, std::size_t{0}), a.predict(phi), kTolerance);
+  }
+}
+
+TEST(PredictionBank, ThreadCountsGiveIdenticalBits) {
+  // The same stream with the demons split over 1 and 2 threads (and different ranges).
+  for (BankUpdate update : {BankUpdate::lazy, BankUpdate::eager}) {
+    Case c{PredictionKind::gtd, {3, 4, 2, 1}, TraceParams{30, 1e-4, TraceKind::accumulating}, update, 1, ""};
+    const PredictionBankParams p = bank_params(c);
+    PredictionBank one(p), two(p);
+    auto pool1 = pool_for(1), pool2 = pool_for(2);
+    DriftingFeatures features(5, false);
+    SparseVector phi(kActive + 1);
+    std::vector<ColumnStep> cols(4);
+    Rng rng(1);
+    std::vector<Real> r(10), z(10, 0);
+    for (int t = 0; t < 300; ++t) {
+      phi.copy_from(features.current());
+      features.advance();
+      for (std::size_t k = 0; k < 4; ++k) cols[k] = column_step(k, t, rng, false);
+      for (std::size_t d = 0; d < 10; ++d) r[d] = std::cos(0.3 * t * static_cast<double>(d + 1));
+      step(one, *pool1, phi, features.current(), cols, r, z);
+      step(two, *pool2, phi, features.current(), cols, r, z);
+      for (std::size_t d = 0; d < 10; ++d) ASSERT_EQ(one.last_delta()[d], two.last_delta()[d]);
+    }
+    for (std::size_t i = 0; i < kMemory; ++i)
+      for (std::size_t d = 0; d < 10; ++d) {
+        ASSERT_EQ(one.weight(i, d), two.weight(i, d));
+        ASSERT_EQ(one.correction_weight(i, d), two.correction_weight(i, d));
       }
-    current_.push(kMemory - 1);
   }
-  Rng rng_;
-  std::vector<Index> slots_;
-  SparseVector current_;
-};
-
-// Per-column scalars that vary with time: several γ, ρ including 0 (a cut trace), terminations.
-ColumnStep column_step(std::size_t k, int t, Rng& rng, bool terminal) {
-  ColumnStep s;
-  s.gamma = 0.5 + 0.1 * static_cast<double>(k);
-  s.lambda = 0.8 - 0.2 * static_cast<double>(k % 2);
-  s.rho = k == 0 ? 1.0 : (rng.bernoulli(0.3) ? 0.0 : 1.0 + 0.5 * static_cast<double>(k));
-  s.interest = (t % 5 == 0 && k == 2) ? 0.0 : 1.0;
-  s.gamma_next = terminal ? 0.0 : s.gamma;
-  s.lambda_next = s.lambda;
-  return s;
 }
 
-struct Setup {
-  PredictionKind kind;
-  std::vector<std::size_t> column_sizes;
-  TraceParams trace;
-};
-
-// Runs `steps` steps through a bank and through one reference learner per demon.
-template <class Reference, class MakeReference>
-void compare(const Setup& setup, MakeReference make_reference, int steps) {
-  PredictionBankParams params;
-  params.kind = setup.kind;
-  params.memory = kMemory;
-  params.column_sizes = setup.column_sizes;
-  params.trace = setup.trace;
-  std::size_t D = 0;
-  for (auto n : setup.column_sizes) D += n;
-  for (std::size_t d = 0; d < D; ++d) {
-    params.alpha.push_back(0.01 + 0.002 * static_cast<double>(d));
-    params.alpha_w.push_back(0.001 * static_cast<double>(d % 3));
+TEST(PredictionBank, OneHandComputedStep) {
+  // Two GTD demons, one column, φ = {1, 2}, φ' = {2, 3}, zero weights: δ_d = r_d, e = ρφ,
+  // v += α δ e (the corrections vanish with w = 0 and eᵀw = 0), w += α_w δ e.
+  for (BankUpdate update : {BankUpdate::lazy, BankUpdate::eager}) {
+    PredictionBankParams p{PredictionKind::gtd, 10, {2}, {0.1, 0.2}, {0.05, 0.0}, TraceParams{}, update};
+    PredictionBank bank(p);
+    SparseVector phi(2), next(2);
+    phi.push(1);
+    phi.push(2);
+    next.push(2);
+    next.push(3);
+    ColumnStep s{0.5, 1.0, 0.9, 0.8, 0.9, 0.8};
+    const Real r[2] = {1.0, -2.0}, z[2] = {0, 0};
+    bank.update(phi, next, &s, r, z);
+    EXPECT_NEAR(bank.weight(1, 0), 0.1 * 1.0 * 0.5, 1e-12);
+    EXPECT_NEAR(bank.weight(2, 1), 0.2 * -2.0 * 0.5, 1e-12);
+    EXPECT_NEAR(bank.correction_weight(2, 0), 0.05 * 1.0 * 0.5, 1e-12);
+    EXPECT_EQ(bank.weight(3, 0), 0.0);
+    // v_0ᵀφ = 0.05 + 0.05.
+    EXPECT_NEAR(bank.predict(phi, std::size_t{0}), 0.1, 1e-12);
   }
-  PredictionBank bank(params);
-  std::vector<std::unique_ptr<Reference>> refs;
-  for (std::size_t d = 0; d < D; ++d) refs.push_back(make_reference(params.alpha[d], params.alpha_w[d], setup.trace));
-
-  DriftingFeatures features(17);
-  Rng rng(99);
-  SparseVector phi(kActive);
-  std::vector<ColumnStep> cols(bank.columns());
-  std::vector<Real> reward(D), z(D), predictions(D);
-  for (int t = 0; t < steps; ++t) {
-    const bool terminal = t % 37 == 36;
-    phi.copy_from(features.current());
-    features.advance();
-    for (std::size_t k = 0; k < cols.size(); ++k) cols[k] = column_step(k, t, rng, terminal);
-    for (std::size_t d = 0; d < D; ++d) {
-      reward[d] = std::sin(0.1 * t + static_cast<double>(d));
-      z[d] = terminal ? static_cast<double>(d) : 0.0;
-    }
-    bank.update(phi, features.current(), cols.data(), reward.data(), z.data());
-    for (std::size_t d = 0; d < D; ++d) {
-      const ColumnStep& s = cols[bank.column_of(d)];
-      Transition tr;
-      tr.rho = s.rho;
-      tr.interest = s.interest;
-      tr.gamma = s.gamma;
-      tr.lambda = s.lambda;
-      tr.gamma_next = s.gamma_next;
-      tr.lambda_next = s.lambda_next;
-      tr.reward = reward[d];
-      tr.z = z[d];
-      const Real delta = refs[d]->update(phi, features.current(), tr);
-      ASSERT_NEAR(bank.last_delta()[d], delta, 1e-9) << "demon " << d << " step " << t;
-    }
-    bank.predict(features.current(), predictions.data());
-    for (std::size_t d = 0; d < D; ++d)
-      ASSERT_NEAR(predictions[d], refs[d]->predict(features.current()), 1e-9) << "demon " << d << " step " << t;
-    if (terminal) {
-      bank.start_episode();
-      for (auto& r : refs) r->start_episode();
-    }
-  }
-  // The comparison means something only if the weights moved and a binding cap evicted.
-  if (setup.trace.cap < 1000) EXPECT_GT(bank.trace().evictions(), 0u);
-  double magnitude = 0;
-  for (std::size_t i = 0; i < kMemory; ++i) magnitude += std::abs(bank.weight(i, 0));
-  EXPECT_GT(magnitude, 0.1);
-}
-
-auto make_gtd = [](Real alpha, Real alpha_w, const TraceParams& trace) {
-  return std::make_unique<GTDLambda>(GTDLambdaParams{kMemory, alpha, alpha_w, trace});
-};
-auto make_td = [](Real alpha, Real, const TraceParams& trace) {
-  return std::make_unique<TDLambda>(TDLambdaParams{kMemory, alpha, trace});
-};
-auto make_etd = [](Real alpha, Real, const TraceParams& trace) {
-  return std::make_unique<EmphaticTD>(EmphaticTDParams{kMemory, alpha, trace});
-};
-
-TraceParams uncapped() { return TraceParams{100000, 0, TraceKind::accumulating}; }
-
-TEST(PredictionBank, GtdMatchesReferenceWithSeveralTraceColumns) {
-  compare<GTDLambda>({PredictionKind::gtd, {3, 2, 4}, uncapped()}, make_gtd, 400);
-}
-
-TEST(PredictionBank, GtdMatchesReferenceWithCapAndThreshold) {
-  // One column: the capped trace must keep exactly the reference's entries.
-  compare<GTDLambda>({PredictionKind::gtd, {5}, TraceParams{20, 1e-3, TraceKind::accumulating}}, make_gtd, 400);
-}
-
-TEST(PredictionBank, GtdMatchesReferenceWithReplacingTrace) {
-  compare<GTDLambda>({PredictionKind::gtd, {2, 3}, TraceParams{100000, 0, TraceKind::replacing}}, make_gtd, 300);
-}
-
-TEST(PredictionBank, TdMatchesReference) {
-  compare<TDLambda>({PredictionKind::td, {4, 4}, uncapped()}, make_td, 400);
-  compare<TDLambda>({PredictionKind::td, {6}, TraceParams{25, 1e-4, TraceKind::accumulating}}, make_td, 400);
-}
-
-TEST(PredictionBank, EmphaticMatchesReference) {
-  compare<EmphaticTD>({PredictionKind::emphatic, {2, 2, 2}, uncapped()}, make_etd, 400);
-  compare<EmphaticTD>({PredictionKind::emphatic, {3}, TraceParams{20, 1e-4, TraceKind::accumulating}}, make_etd, 400);
-}
-
-TEST(PredictionBank, SplitDemonRangesGiveIdenticalBits) {
-  // Phase 2 over [0, D) at once or in two halves (as two threads would) gives the same bits.
-  PredictionBankParams p{PredictionKind::gtd, kMemory, {3, 4}, std::vector<Real>(7, 0.02),
-                         std::vector<Real>(7, 0.002), uncapped()};
-  PredictionBank whole(p), split(p);
-  DriftingFeatures features(5);
-  SparseVector phi(kActive);
-  std::vector<ColumnStep> cols(2);
-  Rng rng(1);
-  std::vector<Real> r(7), z(7, 0);
-  for (int t = 0; t < 200; ++t) {
-    phi.copy_from(features.current());
-    features.advance();
-    for (std::size_t k = 0; k < 2; ++k) cols[k] = column_step(k, t, rng, false);
-    for (std::size_t d = 0; d < 7; ++d) r[d] = std::cos(0.3 * t * static_cast<double>(d + 1));
-    whole.update(phi, features.current(), cols.data(), r.data(), z.data());
-    split.update_trace(phi, cols.data());
-    split.update_demons(4, 7, phi, features.current(), cols.data(), r.data(), z.data());
-    split.update_demons(0, 4, phi, features.current(), cols.data(), r.data(), z.data());
-  }
-  for (std::size_t i = 0; i < kMemory; ++i)
-    for (std::size_t d = 0; d < 7; ++d) ASSERT_EQ(whole.weight(i, d), split.weight(i, d));
 }
 
 TEST(PredictionBank, RejectsBadParameters) {
-  PredictionBankParams p{PredictionKind::gtd, kMemory, {2}, {0.1, -0.1}, {0, 0}, uncapped()};
+  PredictionBankParams p{PredictionKind::gtd, kMemory, {2}, {0.1, -0.1}, {0, 0}, TraceParams{}};
   try {
     PredictionBank bank(p);
     FAIL();
@@ -199,15 +132,25 @@ TEST(PredictionBank, RejectsBadParameters) {
     EXPECT_STREQ(e.what(), "PredictionBank: alpha[1] = -0.1: expected a finite value > 0");
   }
   p.alpha = {0.1};
-  EXPECT_THROW(PredictionBank{p}, InvalidParameter);  // one alpha for two demons
+  try {
+    PredictionBank bank(p);
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_STREQ(e.what(), "PredictionBank: alpha has 1 entries: expected 2 (one per demon)");
+  }
   p.alpha = {0.1, 0.1};
   p.column_sizes = {2, 0};
-  EXPECT_THROW(PredictionBank{p}, InvalidParameter);  // an empty column
+  try {
+    PredictionBank bank(p);
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_STREQ(e.what(), "PredictionBank: demons of column 1 = 0: expected an integer >= 1");
+  }
 }
 
 TEST(PredictionBank, UntouchedRowsAreNotResident) {
   // 10^6 rows x 64 demons would be 256 MB per weight array if it were all allocated.
-  PredictionBankParams p{PredictionKind::td, 1000000, {64}, std::vector<Real>(64, 0.1), {}, uncapped()};
+  PredictionBankParams p{PredictionKind::td, 1000000, {64}, std::vector<Real>(64, 0.1), {}, TraceParams{}};
   PredictionBank bank(p);
   SparseVector phi(3), next(3);
   phi.push(10);
@@ -218,6 +161,24 @@ TEST(PredictionBank, UntouchedRowsAreNotResident) {
   bank.update(phi, next, cols.data(), r.data(), z.data());
   EXPECT_LT(bank.resident_bytes(), std::size_t{1} << 20);
   EXPECT_NEAR(bank.weight(10, 5), 0.1, 1e-12);  // δ = 1 + 0 - 0, e_10 = 1
+}
+
+TEST(PredictionBank, RowsOfNearlyAPageArePaddedToOnePage) {
+  // Rows of 4000 bytes (1000 float or 500 double demons) are padded to 4096, so that each
+  // touched row is one page (unpadded, most would straddle two). Three rows are touched.
+  constexpr std::size_t D = 4000 / sizeof(Real);
+  PredictionBankParams p{PredictionKind::td, 1000000, {D}, std::vector<Real>(D, 0.1), {}, TraceParams{}};
+  PredictionBank bank(p);
+  SparseVector phi(2), next(1);
+  phi.push(10);
+  phi.push(500000);
+  next.push(999999);
+  std::vector<ColumnStep> cols(1);
+  std::vector<Real> r(D, 1), z(D, 0);
+  bank.update(phi, next, cols.data(), r.data(), z.data());
+  bank.update(phi, next, cols.data(), r.data(), z.data());  // the second step writes rows 10 and 500000
+  EXPECT_LE(bank.resident_bytes(), 3u * 4096u);
+  EXPECT_GE(bank.resident_bytes(), 2u * 4096u);
 }
 
 }  // namespace

@@ -1,0 +1,227 @@
+// Per-step cost of the per-demon learners at the paper's sizes: 10^6+1 weights (for action
+// values: a state memory of 83334 × 12 actions = 1000008 weights), 289 or 609 active binary
+// features, trace cap 2000, γ = λ = 0.8. Features follow a random walk: each step about one
+// in five active indices is replaced by a fresh random index, so consecutive traces overlap
+// as tile-coded features of a slowly moving state do. Results: docs/PERFORMANCE.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/features/action_features.h"
+#include "core/learners/emphatic_td.h"
+#include "core/learners/gq_lambda.h"
+#include "core/learners/greedy_gq.h"
+#include "core/learners/gtd_lambda.h"
+#include "core/learners/off_pac.h"
+#include "core/learners/td_lambda.h"
+#include "core/policies/epsilon_greedy_policy.h"
+#include "core/policies/perturbed_gibbs_policy.h"
+#include "core/rng.h"
+
+namespace horde {
+namespace {
+
+constexpr Index kMemory = 1000001;
+constexpr Index kActions = 12;
+constexpr Index kStateMemory = state_memory_for(kMemory, kActions);  // 83334
+constexpr std::size_t kSequence = 2048;  // feature vectors generated before timing, then cycled
+
+// kSequence random-walk feature vectors of `active` distinct binary indices below `memory`.
+std::vector<SparseVector> random_walk_features(std::size_t active, Index memory, std::uint64_t seed) {
+  Rng rng = Rng::stream(seed, "learners_bench.features");
+  std::vector<std::uint8_t> in_use(memory, 0);
+  std::vector<Index> current;
+  auto fresh = [&] {
+    Index i;
+    do i = static_cast<Index>(rng.below(memory)); while (in_use[i]);
+    in_use[i] = 1;
+    return i;
+  };
+  for (std::size_t k = 0; k < active; ++k) current.push_back(fresh());
+  std::vector<SparseVector> sequence;
+  for (std::size_t t = 0; t < kSequence; ++t) {
+    for (auto& i : current) {
+      if (rng.bernoulli(0.2)) {
+        in_use[i] = 0;
+        i = fresh();
+      }
+    }
+    SparseVector phi(active);
+    for (Index i : current) phi.push(i, 1);
+    sequence.push_back(std::move(phi));
+  }
+  return sequence;
+}
+
+Transition paper_transition(Rng& rng) {
+  Transition t;
+  t.gamma = t.gamma_next = 0.8f;
+  t.lambda = t.lambda_next = 0.8f;
+  t.reward = static_cast<Real>(rng.normal(0, 0.1));
+  return t;
+}
+
+TraceParams paper_trace() {
+  TraceParams p;
+  p.cap = 2000;
+  return p;
+}
+
+void report_trace(benchmark::State& state, const LazyTrace& e) {
+  state.counters["trace"] = static_cast<double>(e.size());
+  state.counters["evicted/step"] =
+      benchmark::Counter(static_cast<double>(e.evictions()), benchmark::Counter::kAvgIterations);
+}
+
+void BM_TDLambda(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  TDLambdaParams p;
+  p.memory = kMemory;
+  p.alpha = 0.01f / static_cast<Real>(active);
+  p.trace = paper_trace();
+  TDLambda learner(p);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const Transition tr = paper_transition(rng);
+    benchmark::DoNotOptimize(learner.update(phis[t % kSequence], phis[(t + 1) % kSequence], tr));
+    ++t;
+  }
+  report_trace(state, learner.trace());
+}
+
+void BM_GTDLambda(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  GTDLambdaParams p;
+  p.memory = kMemory;
+  p.alpha_v = 0.01f / static_cast<Real>(active);
+  p.alpha_w = 0.0001f * p.alpha_v;
+  p.trace = paper_trace();
+  GTDLambda learner(p);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const Transition tr = paper_transition(rng);
+    benchmark::DoNotOptimize(learner.update(phis[t % kSequence], phis[(t + 1) % kSequence], tr));
+    ++t;
+  }
+  report_trace(state, learner.trace());
+}
+
+void BM_EmphaticTD(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  EmphaticTDParams p;
+  p.memory = kMemory;
+  p.alpha = 0.01f / static_cast<Real>(active);
+  p.trace = paper_trace();
+  EmphaticTD learner(p);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    Transition tr = paper_transition(rng);
+    tr.rho = (t % 4 == 0) ? 0.5f : 1.2f;  // off-policy: the follow-on trace varies
+    benchmark::DoNotOptimize(learner.update(phis[t % kSequence], phis[(t + 1) % kSequence], tr));
+    ++t;
+  }
+  report_trace(state, learner.trace());
+}
+
+void BM_GQLambda(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kStateMemory, 1);
+  GQLambdaParams p;
+  p.state_memory = kStateMemory;
+  p.actions = kActions;
+  p.alpha_theta = 0.01f / static_cast<Real>(active);
+  p.alpha_w = 0.001f * p.alpha_theta;
+  p.trace = paper_trace();
+  GQLambda learner(p);
+  std::vector<Real> target(kActions, 0.5f / (kActions - 1));
+  target[3] = 0.5f;  // a fixed stochastic target
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    Transition tr = paper_transition(rng);
+    const auto action = static_cast<Index>(rng.below(kActions));
+    tr.rho = target[action] * kActions;  // uniform behaviour
+    benchmark::DoNotOptimize(learner.update(phis[t % kSequence], action, target, phis[(t + 1) % kSequence], tr));
+    ++t;
+  }
+  report_trace(state, learner.trace());
+}
+
+// One agent step: ε-greedy decision on θ (action values at S_t) and the Greedy-GQ update
+// (which computes A* at S_t and A*' at S_{t+1} itself).
+void BM_GreedyGQ(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kStateMemory, 1);
+  GreedyGQParams p;
+  p.state_memory = kStateMemory;
+  p.actions = kActions;
+  p.alpha_theta = 0.01f / static_cast<Real>(active);
+  p.alpha_w = 0.001f * p.alpha_theta;
+  p.trace = paper_trace();
+  GreedyGQ learner(p);
+  const EpsilonGreedyPolicy behaviour(kActions, 0.05f);
+  std::vector<Real> q(kActions), probs(kActions);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const SparseVector& phi = phis[t % kSequence];
+    learner.action_values(phi, q);
+    const Index action = behaviour.sample(q, probs, rng);
+    const Transition tr = paper_transition(rng);
+    benchmark::DoNotOptimize(learner.update(phi, action, probs[action], phis[(t + 1) % kSequence], tr));
+    ++t;
+  }
+  report_trace(state, learner.trace());
+}
+
+// One agent step: perturbed-Gibbs decision on the actor's preferences, then the Off-PAC
+// update (critic GTD(λ) over 10^6+1 weights, actor over 83334 × 12).
+void BM_OffPAC(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  const auto psis = random_walk_features(active, kStateMemory, 2);
+  OffPACParams p;
+  p.critic_memory = kMemory;
+  p.actor_state_memory = kStateMemory;
+  p.actions = kActions;
+  p.alpha_v = 0.01f / static_cast<Real>(active);
+  p.alpha_w = 0.0001f * p.alpha_v;
+  p.alpha_u = 0.001f / static_cast<Real>(active);
+  p.critic_trace = paper_trace();
+  p.actor_trace = paper_trace();
+  OffPAC learner(p);
+  const PerturbedGibbsPolicy behaviour(kActions);
+  std::vector<Real> prefs(kActions), probs(kActions);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const SparseVector& psi = psis[t % kSequence];
+    learner.preferences(psi, prefs);
+    const Index action = behaviour.sample(prefs, probs, rng);
+    const Transition tr = paper_transition(rng);
+    benchmark::DoNotOptimize(
+        learner.update(phis[t % kSequence], phis[(t + 1) % kSequence], psi, action, probs[action], tr));
+    ++t;
+  }
+  report_trace(state, learner.actor_trace());
+  state.counters["critic_trace"] = static_cast<double>(learner.critic_trace().size());
+}
+
+BENCHMARK(BM_TDLambda)->Arg(289)->Arg(609);
+BENCHMARK(BM_GTDLambda)->Arg(289)->Arg(609);
+BENCHMARK(BM_EmphaticTD)->Arg(289)->Arg(609);
+BENCHMARK(BM_GQLambda)->Arg(289)->Arg(609);
+BENCHMARK(BM_GreedyGQ)->Arg(289)->Arg(609);
+BENCHMARK(BM_OffPAC)->Arg(289)->Arg(609);
+
+}  // namespace
+}  // namespace horde
+
+BENCHMARK_MAIN();

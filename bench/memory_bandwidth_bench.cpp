@@ -1,0 +1,85 @@
+// This machine's memory bandwidth, STREAM style (McCalpin's copy and triad kernels, our
+// own code): float arrays far larger than any cache (3 × 512 MB for triad), split into
+// contiguous halves across one or two threads of core/horde/thread_pool.h. The "bytes/s"
+// counter counts what the kernel reads and writes (copy: 8 bytes per element, triad: 12),
+// not the extra read a write-allocate costs, as STREAM does. docs/PERFORMANCE.md compares
+// the demon banks' bytes per step against these numbers.
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/horde/thread_pool.h"
+
+namespace horde {
+namespace {
+
+constexpr std::size_t kElements = std::size_t{1} << 27;  // 128 Mi floats = 512 MB per array
+
+struct Arrays {
+  std::vector<float> a, b, c;
+  Arrays() : a(kElements, 1.0f), b(kElements, 2.0f), c(kElements, 0.5f) {}  // every page touched up front
+};
+
+Arrays& arrays() {
+  static Arrays instance;
+  return instance;
+}
+
+// Runs body(begin, end) over [0, kElements) split into `threads` contiguous parts.
+template <class Body>
+void split(ThreadPool& pool, std::size_t threads, Body body) {
+  pool.run(threads, [&](std::size_t part) { body(kElements * part / threads, kElements * (part + 1) / threads); });
+}
+
+void BM_Copy(benchmark::State& state) {
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  ThreadPool pool(threads);
+  Arrays& m = arrays();
+  for (auto _ : state) {
+    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i) m.c[i] = m.a[i];
+    });
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 2 * sizeof(float)));
+}
+
+void BM_Triad(benchmark::State& state) {
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  ThreadPool pool(threads);
+  Arrays& m = arrays();
+  const float s = 3.0f;
+  for (auto _ : state) {
+    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i) m.a[i] = m.b[i] + s * m.c[i];
+    });
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 3 * sizeof(float)));
+}
+
+// Read-modify-write of one array (a[i] += s·b[i] is the banks' inner loop): 12 bytes per element.
+void BM_Update(benchmark::State& state) {
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  ThreadPool pool(threads);
+  Arrays& m = arrays();
+  const float s = 1e-7f;
+  for (auto _ : state) {
+    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i) m.a[i] += s * m.b[i];
+    });
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 3 * sizeof(float)));
+}
+
+BENCHMARK(BM_Copy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(BM_Triad)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK(BM_Update)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+
+}  // namespace
+}  // namespace horde
+
+BENCHMARK_MAIN();

@@ -1,0 +1,336 @@
+#include "core/learners/lazy_trace.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "core/check.h"
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace horde {
+namespace {
+
+constexpr std::size_t kChunk = 16;        // scans test a chunk at once and look closer only on a hit
+constexpr std::size_t kRefineAbove = 256; // a cut bin with more candidates gets a second histogram
+
+// Bit j set when |x[j]| < edge, for j < kChunk: packed compares where SSE2 is available
+// (every x86-64), a plain loop otherwise.
+std::uint32_t below_mask(const Real* x, Real edge) noexcept {
+#if defined(__SSE2__) && !defined(HORDE_REAL_DOUBLE)
+  const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 limit = _mm_set1_ps(edge);
+  std::uint32_t mask = 0;
+  for (std::size_t q = 0; q < kChunk; q += 4)
+    mask |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(_mm_and_ps(_mm_loadu_ps(x + q), magnitude), limit)))
+            << q;
+  return mask;
+#else
+  std::uint32_t mask = 0;
+  for (std::size_t j = 0; j < kChunk; ++j) mask |= static_cast<std::uint32_t>(std::abs(x[j]) < edge) << j;
+  return mask;
+#endif
+}
+
+}  // namespace
+
+LazyTrace::LazyTrace(std::size_t memory, const TraceParams& params) : params_(params) {
+  validate("LazyTrace", params);
+  require_at_least_one("LazyTrace", "memory", static_cast<long long>(memory));
+  if (memory > static_cast<std::size_t>(INT32_MAX) / 2)
+    throw InvalidParameter("LazyTrace: memory = " + std::to_string(memory) + ": expected below 2^30");
+  slot_.assign(memory, kAbsent);
+  // Room for a full trace plus a large step of new entries; beyond it vectors grow (rarely).
+  const std::size_t room = std::min(memory, params.cap + 8192);
+  index_.reserve(room);
+  stored_.reserve(room);
+  mark_.reserve(room);
+  touched_.reserve(room);
+  staged_index_.reserve(room);
+  staged_value_.reserve(room);
+  staged_bin_.reserve(room);
+  candidates_.reserve(room);
+  doomed_.reserve(room);
+  merged_.reserve(room);
+  bins_.assign(kBins, 0);
+  groups_.assign(kGroups, 0);
+  sub_bins_.assign(kSubBins, 0);
+  dead_below_ = params_.threshold;
+}
+
+void LazyTrace::clear_storage() noexcept {
+  if (!index_.empty()) {
+    std::fill(bins_.begin(), bins_.end(), 0u);
+    std::fill(groups_.begin(), groups_.end(), 0u);
+  }
+  for (Index i : index_) slot_[i] = kAbsent;
+  for (Index i : staged_index_) slot_[i] = kAbsent;
+  index_.clear();
+  stored_.clear();
+  mark_.clear();
+  touched_.clear();
+  staged_index_.clear();
+  staged_value_.clear();
+  scale_ = 1;
+  inverse_scale_ = 1;
+  dead_below_ = params_.threshold;
+  accumulated_ = 0;
+  steps_since_reset_ = 0;
+}
+
+void LazyTrace::renormalise_storage() noexcept {
+  std::fill(bins_.begin(), bins_.end(), 0u);
+  std::fill(groups_.begin(), groups_.end(), 0u);
+  for (std::size_t k = 0; k < stored_.size(); ++k) {
+    stored_[k] *= scale_;
+    count(bin_of(stored_[k]), +1);
+  }
+  scale_ = 1;
+}
+
+void LazyTrace::insert_staged(std::size_t k) {
+  const Index i = staged_index_[k];
+  slot_[i] = static_cast<std::int32_t>(index_.size());
+  index_.push_back(i);
+  stored_.push_back(staged_value_[k]);
+  mark_.push_back(accumulated_);
+  touched_.push_back(step_);
+}
+
+void LazyTrace::select_dead() {
+  // Fresh (staged) entries are never dead in their first step, as in SparseTrace.
+  doomed_.clear();
+  if (params_.threshold == 0 || index_.empty()) return;
+  if (count_up_to(bin_of(dead_below_)) == 0) return;  // nothing small enough to be dead
+  const std::size_t n = index_.size();
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::abs(stored_[k]) < dead_below_ && touched_[k] != step_) doomed_.push_back(static_cast<std::uint32_t>(k));
+}
+
+void LazyTrace::select_evictions() {
+  const std::size_t excess = index_.size() + staged_index_.size() - params_.cap;
+  // The staged entries join the histogram (a run of equal bins is counted once); then every
+  // entry in a bin below the cut bin goes and the cut bin alone is ordered.
+  staged_bin_.resize(staged_index_.size());
+  int run_bin = -1, run = 0;
+  for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+    const int b = bin_of(staged_value_[k]);
+    staged_bin_[k] = b;
+    if (b != run_bin) {
+      if (run) count(run_bin, run);
+      run_bin = b;
+      run = 0;
+    }
+    ++run;
+  }
+  if (run) count(run_bin, run);
+  const int cut = lowest_bin_reaching(excess);
+  const std::size_t at_or_below = count_up_to(cut);
+  std::size_t from_cut = excess - (cut > 0 ? count_up_to(cut - 1) : 0);  // >= 1
+  candidates_.clear();
+  std::size_t staged_at_or_below = 0;
+  for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+    const int b = staged_bin_[k];
+    if (b > cut) continue;
+    ++staged_at_or_below;
+    if (b < cut) {  // dropped before it was ever stored
+      slot_[staged_index_[k]] = kAbsent;
+      count(b, -1);
+      staged_bin_[k] = -1;
+    } else {
+      candidates_.push_back({std::abs(staged_value_[k]), staged_index_[k], -1 - static_cast<std::int32_t>(k)});
+    }
+  }
+  doomed_.clear();
+  if (at_or_below > staged_at_or_below) scan_stored(cut);  // some stored entries are at or below the cut bin
+  const bool clamped = cut == 0 || cut == kBins - 1;  // (double) bins that lump exponents together
+  // candidates_[0, sure) are losers without ordering; the rest is ordered.
+  const std::size_t sure = candidates_.size() > kRefineAbove && !clamped ? refine_candidates(from_cut) : 0;
+  // Drop order: smaller magnitude first; on equal magnitudes the higher index goes first
+  // (SparseTrace keeps the lower index), so the kept set is deterministic.
+  auto drops_first = [](const Candidate& a, const Candidate& b) {
+    return a.magnitude < b.magnitude || (a.magnitude == b.magnitude && a.index > b.index);
+  };
+  if (from_cut < candidates_.size() && from_cut > sure)
+    std::nth_element(candidates_.begin() + static_cast<std::ptrdiff_t>(sure),
+                     candidates_.begin() + static_cast<std::ptrdiff_t>(from_cut - 1), candidates_.end(), drops_first);
+  const std::size_t scanned = doomed_.size();
+  for (std::size_t c = 0; c < from_cut; ++c) {
+    const Candidate& loser = candidates_[c];
+    if (loser.where >= 0) {
+      doomed_.push_back(static_cast<std::uint32_t>(loser.where));
+    } else {
+      const std::size_t k = static_cast<std::size_t>(-1 - loser.where);
+      slot_[staged_index_[k]] = kAbsent;
+      count(staged_bin_[k], -1);
+      staged_bin_[k] = -1;
+    }
+  }
+  if (doomed_.size() > scanned && scanned > 0) {  // two ascending runs: merge them
+    std::sort(doomed_.begin() + static_cast<std::ptrdiff_t>(scanned), doomed_.end());
+    merged_.resize(doomed_.size());
+    std::merge(doomed_.begin(), doomed_.begin() + static_cast<std::ptrdiff_t>(scanned),
+               doomed_.begin() + static_cast<std::ptrdiff_t>(scanned), doomed_.end(), merged_.begin());
+    doomed_.swap(merged_);
+  } else if (scanned == 0) {
+    std::sort(doomed_.begin(), doomed_.end());
+  }
+  evictions_ += excess;
+}
+
+void LazyTrace::scan_stored(int cut) {
+  // Stored entries in bins below `cut` are doomed, those in `cut` are candidates. A packed
+  // compare of |stored| with the lower edge of bin cut + 1 finds them (exact: bins are
+  // monotone in |stored|) and only those few are classified.
+  const std::size_t n = index_.size();
+  const Real* s = stored_.data();
+#ifdef HORDE_REAL_DOUBLE
+  const bool exact = cut + 1 < kBins;  // the edge test is exact for every bin
+#else
+  const bool exact = cut + 1 <= (0x7f800000 >> 19);  // up to the infinity bin
+#endif
+  const Real edge = exact ? lower_edge(cut + 1) : Real(0);
+  auto classify = [&](std::size_t k) {
+    if (exact && !(std::abs(s[k]) < edge)) return;
+    const int b = bin_of(s[k]);
+    if (b < cut) {
+      doomed_.push_back(static_cast<std::uint32_t>(k));
+    } else if (b == cut) {
+      candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+    }
+  };
+  std::size_t k0 = 0;
+  if (exact) {
+    for (; k0 + kChunk <= n; k0 += kChunk) {
+      for (std::uint32_t mask = below_mask(s + k0, edge); mask != 0; mask &= mask - 1)
+        classify(k0 + static_cast<std::size_t>(std::countr_zero(mask)));
+    }
+  }
+  for (; k0 < n; ++k0) classify(k0);
+}
+
+Real LazyTrace::lower_edge(int bin) noexcept {
+  // The smallest magnitude whose bin is at least `bin`: bin_of(x) < bin exactly when
+  // |x| < it, for 0 < bin < kBins (floats: up to the infinity bin 4080).
+#ifdef HORDE_REAL_DOUBLE
+  const int e = bin >> 4;
+  if (e == 0) return 0x1p-126;  // bins 1..15 are empty (bin_of clamps there to 0)
+  if (e >= 255) return 0x1p128;  // bins 4080..4094 are empty (bin_of clamps there to 4095)
+  const std::uint64_t bits = (static_cast<std::uint64_t>(e - 127 + 1023) << 52) | (static_cast<std::uint64_t>(bin & 15) << 48);
+  return std::bit_cast<double>(bits);
+#else
+  if (bin >= (0x7f800000 >> 19)) return std::numeric_limits<float>::infinity();
+  return std::bit_cast<float>(static_cast<std::uint32_t>(bin) << 19);
+#endif
+}
+
+std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
+  // Counts the distinct magnitudes in a small open-addressing table (tied values are the
+  // rule in a cut bin: an actor's gradient repeats -ρ·x·π(b) for every feature with the same
+  // x). Returns kNoSplit when there are too many; else partitions candidates_ into
+  // [below the cut magnitude | equal to it] and returns how many are below.
+  constexpr std::size_t kSlots = 128, kMaxDistinct = 64;
+  Real keys[kSlots];
+  std::uint32_t counts[kSlots] = {};
+  std::size_t distinct = 0;
+  for (const Candidate& c : candidates_) {
+    std::size_t h = static_cast<std::size_t>(std::hash<Real>{}(c.magnitude) * 0x9e3779b97f4a7c15ull >> 57);
+    while (counts[h] != 0 && keys[h] != c.magnitude) h = (h + 1) & (kSlots - 1);
+    if (counts[h] == 0) {
+      if (++distinct > kMaxDistinct) return kNoSplit;
+      keys[h] = c.magnitude;
+    }
+    ++counts[h];
+  }
+  // The distinct magnitudes in increasing order, with their counts.
+  std::pair<Real, std::uint32_t> order[kMaxDistinct];
+  std::size_t m = 0;
+  for (std::size_t h = 0; h < kSlots; ++h)
+    if (counts[h] != 0) order[m++] = {keys[h], counts[h]};
+  std::sort(order, order + m);
+  std::size_t below = 0, j = 0;
+  while (below + order[j].second < from_cut) below += order[j++].second;
+  const Real cut = order[j].first;
+  auto end_below = std::partition(candidates_.begin(), candidates_.end(), [cut](const Candidate& c) { return c.magnitude < cut; });
+  auto end_at = std::partition(end_below, candidates_.end(), [cut](const Candidate& c) { return c.magnitude == cut; });
+  candidates_.erase(end_at, candidates_.end());
+  return below;
+}
+
+std::size_t LazyTrace::refine_candidates(std::size_t from_cut) {
+  const std::size_t split = split_by_magnitude(from_cut);
+  if (split != kNoSplit) return split;
+  // All candidates share the cut bin; the following bits of |stored|, a digit at a time,
+  // order them further (a radix select). At each level those below the digit's cut are sure
+  // losers, those above it stay, and only the entries at the cut go on:
+  // candidates_ = [sure losers | still to be ordered]. Equal magnitudes end up together and
+  // are ordered by index by the caller.
+  std::size_t sure = 0;
+  for (int level = 0; level < kLevels && candidates_.size() - sure > kRefineAbove; ++level) {
+    std::fill(sub_bins_.begin(), sub_bins_.end(), 0u);
+    for (std::size_t c = sure; c < candidates_.size(); ++c)
+      ++sub_bins_[static_cast<std::size_t>(digit_of(candidates_[c].magnitude, level))];
+    const std::size_t need = from_cut - sure;  // >= 1 losers still to find
+    std::size_t below = 0;
+    int cut = 0;
+    while (below + sub_bins_[static_cast<std::size_t>(cut)] < need) below += sub_bins_[static_cast<std::size_t>(cut++)];
+    if (sub_bins_[static_cast<std::size_t>(cut)] == candidates_.size() - sure) continue;  // one digit for all: next level
+    const auto first = candidates_.begin() + static_cast<std::ptrdiff_t>(sure);
+    auto end_below = std::partition(first, candidates_.end(),
+                                    [&](const Candidate& c) { return digit_of(c.magnitude, level) < cut; });
+    auto end_at = std::partition(end_below, candidates_.end(),
+                                 [&](const Candidate& c) { return digit_of(c.magnitude, level) == cut; });
+    candidates_.erase(end_at, candidates_.end());
+    sure += below;
+  }
+  return sure;
+}
+
+std::size_t LazyTrace::count_up_to(int bin) const noexcept {
+  const int group = bin >> kGroupBits;
+  std::size_t total = 0;
+  for (int g = 0; g < group; ++g) total += groups_[static_cast<std::size_t>(g)];
+  for (int b = group << kGroupBits; b <= bin; ++b) total += bins_[static_cast<std::size_t>(b)];
+  return total;
+}
+
+int LazyTrace::lowest_bin_reaching(std::size_t rank) const noexcept {
+  std::size_t total = 0;
+  int g = 0;
+  while (g < kGroups - 1 && total + groups_[static_cast<std::size_t>(g)] < rank)
+    total += groups_[static_cast<std::size_t>(g++)];
+  int b = g << kGroupBits;
+  const int last = b + (1 << kGroupBits) - 1;
+  while (b < last && total + bins_[static_cast<std::size_t>(b)] < rank) total += bins_[static_cast<std::size_t>(b++)];
+  return b;
+}
+
+void LazyTrace::remove_at(std::size_t position) noexcept {
+  count(bin_of(stored_[position]), -1);
+  slot_[index_[position]] = kAbsent;
+  const std::size_t last = index_.size() - 1;
+  if (position != last) {
+    index_[position] = index_[last];
+    stored_[position] = stored_[last];
+    mark_[position] = mark_[last];
+    touched_[position] = touched_[last];
+    slot_[index_[position]] = static_cast<std::int32_t>(position);
+  }
+  index_.pop_back();
+  stored_.pop_back();
+  mark_.pop_back();
+  touched_.pop_back();
+}
+
+Real LazyTrace::dot(const Real* weights) const noexcept {
+  Real sum = 0;
+  for (std::size_t k = 0; k < index_.size(); ++k) sum += weights[index_[k]] * stored_[k];
+  return scale_ * sum;
+}
+
+}  // namespace horde

@@ -1,0 +1,472 @@
+// The eligibility trace every learner uses: the same values as core/sparse_trace.h
+// (decay, threshold drop, cap keeping the largest magnitudes, ties to the lower index) but
+// organised so that a learner's step costs O(active features), not O(trace entries):
+//  - decay is O(1): entries are stored as e_i = scale · stored_i and decay multiplies `scale`
+//    (stored values are renormalised when scale leaves [2^-12, 2^12], which also bounds the
+//    cancellation in S − mark below to ~2^12 ulps of S: ~1e-12 relative in double, far below float);
+//  - the weight update θ += a·e is O(1) too: accumulate(a) adds a·scale to a running sum S,
+//    and each entry remembers S when its weights were last brought up to date (its mark), so
+//    θ_i lags the truth by α·stored_i·(S − mark_i) (its "pending" update). A listener (the
+//    learner) is told to apply an entry's pending update just before its stored value changes,
+//    before it leaves, and before a renormalisation, so nothing is ever lost; reads of θ_i
+//    either flush first or add the pending part on the fly;
+//  - entries new in a step are staged, not inserted, until settle() knows the cut: one that
+//    would be evicted at once (most of Off-PAC's 12·289 actor-gradient entries) costs only
+//    its staging; a histogram of log-magnitudes, updated where entries change, locates the
+//    cut bin; only that bin is ordered (refined by a second histogram when large, then
+//    nth_element), those below it go without sorting, and the stored entries are scanned
+//    only when some of them may go.
+// Semantics per step (decay(f); add(...)...; settle()), as SparseTrace::scale_and_add + cap:
+// e = f·e, entries with |e_i| < threshold are dropped (an entry added in this step is kept
+// until the next step, as SparseTrace keeps a fresh entry until its next decay), then the
+// adds accumulate or replace, then if more than `cap` entries remain the smallest |e_i| go,
+// ties broken by keeping the lower index.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+#include "core/learners/trace_params.h"
+#include "core/real.h"
+#include "core/sparse_vector.h"
+
+namespace horde {
+
+// What a LazyTrace tells its learner. A learner passes its own struct with these members;
+// this one ignores everything (a trace used on its own, e.g. as a monitor's input).
+struct NoTraceListener {
+  void flush(Index, double) noexcept {}  // apply the pending update: θ_i += α·pending for each vector
+  void dropped(Index, Real) noexcept {}  // entry i with this stored value left the trace
+  void rescaled(Real) noexcept {}        // every stored value was multiplied by this factor
+  void cleared() noexcept {}             // the trace became empty (after flushing every entry)
+};
+
+// The stored value of one entry before and after an add().
+struct StoredChange {
+  Real before;  // 0 for a new entry (and for a dead one that restarts)
+  Real after;
+};
+
+class LazyTrace {
+ public:
+  // memory: size of the weight vector it indexes (>= 1, < 2^30); params validated (InvalidParameter).
+  LazyTrace(std::size_t memory, const TraceParams& params);
+
+  // ---- one step: decay(f), add(...) any number of times, settle(), then accumulate(a) ----
+  template <class L>
+  void clear(L& listener);                            // e = 0, every pending update flushed first
+  void clear() { NoTraceListener l; clear(l); }
+  template <class L>
+  void decay(Real factor, L& listener);               // e = factor·e in O(1); factor 0 clears
+  void decay(Real factor) { NoTraceListener l; decay(factor, l); }
+  template <class L>
+  StoredChange add(Index i, Real value, L& listener); // e_i += value (accumulating) or = value (replacing)
+  StoredChange add(Index i, Real value) { NoTraceListener l; return add(i, value, l); }
+  void add(const SparseVector& phi, Real c);          // add(φ_k.index, c·φ_k.value) for each k, no listener
+  // add(first + b, values[b]) for b < count: one contiguous row (an actor's A actions).
+  template <class L>
+  void add_row(Index first, Index count, const Real* values, L& listener);
+  // The learners' fused pass: for each entry k of phi, i = index_k·stride + offset: flushes
+  // i, calls visit(i, x_k, change) with its weights exact and old (change: stored value before
+  // and after), having added c·x_k to e_i. With c = 0 (accumulating) nothing is added and
+  // change is {stored, stored}.
+  template <class L, class Visit>
+  void add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit&& visit);
+  template <class L>
+  void settle(L& listener);                           // ends the adds: threshold and cap
+  void settle() { NoTraceListener l; settle(l); }
+  void accumulate(double a) noexcept { accumulated_ += a * static_cast<double>(scale_); }  // weights += a·α·e, deferred
+
+  // ---- deferred updates ----
+  template <class L>
+  void flush(Index i, L& listener);   // applies entry i's pending update now (no-op when not stored)
+  template <class L>
+  void flush_row(Index first, Index count, L& listener);  // flush(first + b) for b < count (one contiguous row)
+  template <Index kCount, class L>
+  void flush_row(Index first, L& listener);               // the same with the row length known at compile time
+  template <class L>
+  void flush_all(L& listener);        // applies every pending update (O(entries))
+  double pending(Index i) const noexcept;  // stored_i·(S − mark_i): θ_i(true) = θ_i + α·pending(i)
+
+  // ---- reading e ----
+  std::size_t size() const noexcept { return index_.size(); }       // stored entries (all live after settle())
+  bool empty() const noexcept { return index_.empty(); }
+  Real scale() const noexcept { return scale_; }                    // e_i = scale() · stored()[k]
+  const Index* indices() const noexcept { return index_.data(); }   // stored indices, in no fixed order
+  const Real* stored() const noexcept { return stored_.data(); }    // stored values (times scale() = e_i)
+  Real stored_at(Index i) const noexcept;                           // stored value of i (0 when absent)
+  Real value_at(Index i) const noexcept { return scale_ * stored_at(i); }  // e_i
+  Real dot(const Real* weights) const noexcept;                     // eᵀweights
+  // Calls f(index, e_index) for every stored entry (after settle()).
+  template <class F>
+  void for_each(F&& f) const {
+    const std::size_t n = index_.size();
+    for (std::size_t k = 0; k < n; ++k) f(index_[k], scale_ * stored_[k]);
+  }
+
+  std::size_t cap() const noexcept { return params_.cap; }
+  Real threshold() const noexcept { return params_.threshold; }
+  TraceKind kind() const noexcept { return params_.kind; }
+  std::size_t memory() const noexcept { return slot_.size(); }
+  std::uint64_t evictions() const noexcept { return evictions_; }  // entries dropped by the cap so far
+
+ private:
+  static constexpr std::int32_t kAbsent = -1;        // slot_: not stored; <= -2: staged entry -2 - slot
+  static constexpr int kBinBits = 12;                // histogram of 4096 logarithmic bins
+  static constexpr int kBins = 1 << kBinBits;
+  static constexpr int kGroupBits = 6;               // bins are summed in groups of 64 for fast scans
+  static constexpr int kGroups = kBins >> kGroupBits;
+  static constexpr int kSubBins = 2048;              // histogram of one digit inside the cut bin
+  static constexpr std::uint64_t kResetEvery = 4096; // steps between resets of S (bounds its growth)
+
+  struct Candidate {      // an entry of the cut bin
+    Real magnitude;       // |stored|
+    Index index;          // weight index (ties: the higher index goes first)
+    std::int32_t where;   // position in the packed arrays, or -1 - k for staged entry k
+  };
+
+  static int bin_of(Real stored) noexcept;     // 8 exponent and 4 mantissa bits of |stored|: monotone
+  static int digit_of(Real stored, int level) noexcept;  // level-th group of bits below the bin's: monotone inside it
+  static constexpr int kLevels = sizeof(Real) == 4 ? 2 : 5;  // digit levels below the bin
+  void count(int bin, int delta) noexcept;     // histogram update
+  StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
+  int lowest_bin_reaching(std::size_t rank) const noexcept;  // smallest b with #entries in bins <= b >= rank
+  std::size_t count_up_to(int bin) const noexcept;           // #entries in bins <= bin
+  void remove_at(std::size_t position) noexcept;  // swap-remove, keeping slot_ and the histogram right
+  void insert_staged(std::size_t k);               // staged entry k joins the packed arrays
+  void clear_storage() noexcept;                   // empties everything (pending updates already flushed)
+  void renormalise_storage() noexcept;             // stored *= scale, scale = 1, marks = S = 0
+  void select_dead();                              // doomed_ = untouched entries below the threshold
+  void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
+  void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
+  static Real lower_edge(int bin) noexcept;        // smallest |x| with bin_of(x) >= bin
+  static constexpr std::size_t kNoSplit = ~std::size_t{0};
+  std::size_t split_by_magnitude(std::size_t from_cut);  // exact cut by distinct magnitudes, or kNoSplit
+  std::size_t refine_candidates(std::size_t from_cut);  // shrinks a large cut bin digit by digit; returns the sure losers
+  template <class L>
+  void remove_doomed(L& listener);                 // flush, report and remove doomed_ (ascending positions)
+  template <class L>
+  void reset_accumulator(L& listener);             // flush all, then S = marks = 0
+
+  TraceParams params_;
+  std::vector<Index> index_;            // stored indices (packed)
+  std::vector<Real> stored_;            // stored values, aligned with index_
+  std::vector<double> mark_;            // S when each entry's weights were last brought up to date
+  std::vector<std::uint64_t> touched_;  // step in which each packed entry was last add()ed
+  std::vector<std::int32_t> slot_;      // memory-sized: position of index i, kAbsent, or a staged entry
+  std::vector<Index> staged_index_;     // entries new in this step, not yet stored
+  std::vector<Real> staged_value_;      // their stored values
+  std::vector<std::int32_t> staged_bin_;  // their bins in select_evictions (-1: dropped)
+  std::vector<std::uint32_t> bins_;     // histogram of bin_of(stored) over the stored (and counted staged) entries
+  std::vector<std::uint32_t> groups_;   // sums of bins_ over groups of 64
+  std::vector<std::uint32_t> sub_bins_; // second-level histogram (reused)
+  std::vector<Candidate> candidates_;   // reused; no allocation per step
+  std::vector<std::uint32_t> doomed_;   // positions to remove, ascending (reused)
+  std::vector<std::uint32_t> merged_;   // scratch for merging doomed_ lists
+  Real scale_ = 1;
+  Real inverse_scale_ = 1;              // 1 / scale_
+  Real dead_below_ = 0;                 // threshold / scale_: untouched entries with |stored| below it are dead
+  double accumulated_ = 0;              // S = Σ a·scale over accumulate() calls since the last reset
+  std::uint64_t step_ = 1;              // incremented by decay(); touched_ compares against it
+  std::uint64_t steps_since_reset_ = 0;
+  std::uint64_t evictions_ = 0;
+};
+
+// ---- inline and template members ----
+
+inline int LazyTrace::bin_of(Real stored) noexcept {
+#ifdef HORDE_REAL_DOUBLE
+  // The float bins below for a double: its exponent re-biased to 8 bits, clamped at both ends.
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(stored) & 0x7fffffffffffffffull;
+  const int e = static_cast<int>(bits >> 52) - 1023 + 127;
+  const int b = (e << 4) | static_cast<int>((bits >> 48) & 15);
+  return e <= 0 ? 0 : (e >= 255 ? kBins - 1 : b);
+#else
+  // The bits of a non-negative float order like the float: the top 12 bits after the sign
+  // (exponent and 4 mantissa bits) are a logarithmic bin.
+  return static_cast<int>((std::bit_cast<std::uint32_t>(stored) & 0x7fffffffu) >> 19);
+#endif
+}
+
+inline int LazyTrace::digit_of(Real stored, int level) noexcept {
+  // Below the bin's top bits, the rest of |stored|'s bits in groups of at most 11, from the
+  // most significant: inside one bin they order entries exactly like |stored| does.
+#ifdef HORDE_REAL_DOUBLE
+  static constexpr int kShift[kLevels] = {37, 26, 15, 4, 0};
+  static constexpr std::uint64_t kMask[kLevels] = {2047, 2047, 2047, 2047, 15};
+  return static_cast<int>((std::bit_cast<std::uint64_t>(stored) >> kShift[level]) & kMask[level]);
+#else
+  static constexpr int kShift[kLevels] = {8, 0};
+  static constexpr std::uint32_t kMask[kLevels] = {2047, 255};
+  return static_cast<int>((std::bit_cast<std::uint32_t>(stored) >> kShift[level]) & kMask[level]);
+#endif
+}
+
+inline void LazyTrace::count(int bin, int delta) noexcept {
+  bins_[static_cast<std::size_t>(bin)] += static_cast<std::uint32_t>(delta);
+  groups_[static_cast<std::size_t>(bin >> kGroupBits)] += static_cast<std::uint32_t>(delta);
+}
+
+inline Real LazyTrace::stored_at(Index i) const noexcept {
+  const std::int32_t pos = slot_[i];
+  if (pos >= 0) return stored_[static_cast<std::size_t>(pos)];
+  if (pos == kAbsent) return 0;
+  return staged_value_[static_cast<std::size_t>(-2 - pos)];  // between add() and settle()
+}
+
+inline double LazyTrace::pending(Index i) const noexcept {
+  const std::int32_t pos = slot_[i];
+  if (pos < 0) return 0;  // absent, or staged in this step (nothing accumulated since)
+  const std::size_t k = static_cast<std::size_t>(pos);
+  return static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]);
+}
+
+template <class L>
+[[gnu::always_inline]] inline void LazyTrace::flush(Index i, L& listener) {
+  const std::int32_t pos = slot_[i];
+  if (pos < 0) return;
+  const std::size_t k = static_cast<std::size_t>(pos);
+  if (mark_[k] != accumulated_) {
+    listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+    mark_[k] = accumulated_;
+  }
+}
+
+template <class L>
+void LazyTrace::flush_row(Index first, Index count, L& listener) {
+  const std::int32_t* slots = slot_.data() + first;
+  // Stored positions are >= 0, absent and staged entries negative: the AND of the row is
+  // negative exactly when nothing in it is stored.
+  std::int32_t all = -1;
+  for (Index b = 0; b < count; ++b) all &= slots[b];
+  if (all < 0) return;
+  for (Index b = 0; b < count; ++b) {
+    const std::int32_t pos = slots[b];
+    if (pos < 0) continue;
+    const std::size_t k = static_cast<std::size_t>(pos);
+    if (mark_[k] != accumulated_) {
+      listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+      mark_[k] = accumulated_;
+    }
+  }
+}
+
+template <Index kCount, class L>
+void LazyTrace::flush_row(Index first, L& listener) {
+  static_assert(kCount <= 32, "a row's stored entries are found through a 32-bit mask");
+  const std::int32_t* slots = slot_.data() + first;
+  // Bit b set when slot b is stored (>= 0). With SSE2 the sign bits of four slots at a time.
+  std::uint32_t stored_mask = 0;
+#if defined(__SSE2__)
+  if constexpr (kCount % 4 == 0) {
+    for (Index q = 0; q < kCount; q += 4) {
+      __m128i four;
+      std::memcpy(&four, slots + q, sizeof four);
+      stored_mask |= static_cast<std::uint32_t>(~_mm_movemask_ps(_mm_castsi128_ps(four)) & 15) << q;
+    }
+  } else
+#endif
+  {
+    for (Index b = 0; b < kCount; ++b) stored_mask |= static_cast<std::uint32_t>(slots[b] >= 0) << b;
+  }
+  for (; stored_mask != 0; stored_mask &= stored_mask - 1) {
+    const Index b = static_cast<Index>(std::countr_zero(stored_mask));
+    const std::size_t k = static_cast<std::size_t>(slots[b]);
+    if (mark_[k] != accumulated_) {
+      listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+      mark_[k] = accumulated_;
+    }
+  }
+}
+
+template <class L>
+void LazyTrace::flush_all(L& listener) {
+  const std::size_t n = index_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (mark_[k] != accumulated_) {
+      listener.flush(index_[k], static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+      mark_[k] = accumulated_;
+    }
+  }
+}
+
+template <class L>
+void LazyTrace::reset_accumulator(L& listener) {
+  flush_all(listener);
+  accumulated_ = 0;
+  std::fill(mark_.begin(), mark_.end(), 0.0);
+  steps_since_reset_ = 0;
+}
+
+template <class L>
+void LazyTrace::clear(L& listener) {
+  flush_all(listener);
+  clear_storage();
+  listener.cleared();
+}
+
+template <class L>
+void LazyTrace::decay(Real factor, L& listener) {
+  ++step_;
+  if (factor == 0) {
+    clear(listener);
+    return;
+  }
+  if (index_.empty()) {  // nothing to scale: restart the scale and the sum
+    scale_ = inverse_scale_ = 1;
+    dead_below_ = params_.threshold;
+    accumulated_ = 0;
+    steps_since_reset_ = 0;
+    return;
+  }
+  scale_ *= factor;
+  if (scale_ < Real(0x1p-12) || scale_ > Real(0x1p12)) {
+    const Real by = scale_;
+    reset_accumulator(listener);
+    renormalise_storage();
+    listener.rescaled(by);
+  } else if (++steps_since_reset_ > kResetEvery) {
+    reset_accumulator(listener);
+  }
+  inverse_scale_ = 1 / scale_;
+  dead_below_ = params_.threshold * inverse_scale_;
+}
+
+template <class L>
+[[gnu::always_inline]] inline StoredChange LazyTrace::add(Index i, Real value, L& listener) {
+  const std::int32_t pos = slot_[i];
+  const Real delta = value * inverse_scale_;
+  if (pos >= 0) {
+    const std::size_t k = static_cast<std::size_t>(pos);
+    if (mark_[k] != accumulated_) {  // the weights catch up before stored_k changes
+      listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+      mark_[k] = accumulated_;
+    }
+    const Real old = stored_[k];
+    // An untouched entry below the threshold is already dead (SparseTrace drops it on decay):
+    // it restarts from the new value instead of accumulating onto the remainder.
+    const bool dead = touched_[k] != step_ && std::abs(old) < dead_below_;
+    const Real updated = (dead || params_.kind == TraceKind::replacing) ? delta : old + delta;
+    stored_[k] = updated;
+    touched_[k] = step_;
+    const int before = bin_of(old), after = bin_of(updated);
+    if (before != after) {
+      count(before, -1);
+      count(after, +1);
+    }
+    return {old, updated};
+  }
+  return add_unstored(i, pos, value, delta);
+}
+
+inline StoredChange LazyTrace::add_unstored(Index i, std::int32_t pos, Real value, Real delta) {
+  if (pos == kAbsent) {
+    if (value == 0 && params_.kind == TraceKind::accumulating) return {0, 0};  // nothing to store
+    slot_[i] = -2 - static_cast<std::int32_t>(staged_index_.size());
+    staged_index_.push_back(i);
+    staged_value_.push_back(delta);
+    return {0, delta};
+  }
+  Real& staged = staged_value_[static_cast<std::size_t>(-2 - pos)];  // staged earlier in this step
+  const Real old = staged;
+  staged = params_.kind == TraceKind::replacing ? delta : staged + delta;
+  return {old, staged};
+}
+
+inline void LazyTrace::add(const SparseVector& phi, Real c) {
+  if (c == 0 && params_.kind == TraceKind::accumulating) return;  // e += 0
+  NoTraceListener l;
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  for (std::size_t k = 0; k < phi.size(); ++k) add(idx[k], c * val[k], l);
+}
+
+template <class L, class Visit>
+void LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit&& visit) {
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  const std::size_t n = phi.size();
+  if (c == 0 && params_.kind == TraceKind::accumulating) {  // e += 0: flush and visit only
+    for (std::size_t k = 0; k < n; ++k) {
+      const Index i = idx[k] * stride + offset;
+      flush(i, listener);
+      const Real s = stored_at(i);
+      visit(i, val[k], StoredChange{s, s});
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index i = idx[k] * stride + offset;
+    const StoredChange change = add(i, c * val[k], listener);  // flushes i first
+    visit(i, val[k], change);
+  }
+}
+
+template <class L>
+void LazyTrace::add_row(Index first, Index count, const Real* values, L& listener) {
+  const std::int32_t* slots = slot_.data() + first;
+  if (staged_index_.capacity() < staged_index_.size() + count) {  // rare: beyond the reserved room
+    staged_index_.reserve(2 * (staged_index_.size() + count));
+    staged_value_.reserve(2 * (staged_index_.size() + count));
+  }
+  for (Index b = 0; b < count; ++b) {
+    const std::int32_t pos = slots[b];
+    if (pos == kAbsent) {  // the common case for an actor: a new entry, staged
+      if (values[b] == 0 && params_.kind == TraceKind::accumulating) continue;
+      slot_[first + b] = -2 - static_cast<std::int32_t>(staged_index_.size());
+      staged_index_.push_back(first + b);
+      staged_value_.push_back(values[b] * inverse_scale_);
+    } else {
+      add(first + b, values[b], listener);
+    }
+  }
+}
+
+template <class L>
+void LazyTrace::remove_doomed(L& listener) {
+  // From the highest position down, so that the entry swapped into a freed position is
+  // never itself doomed.
+  for (std::size_t d = doomed_.size(); d-- > 0;) {
+    const std::size_t k = doomed_[d];
+    const Index i = index_[k];
+    if (mark_[k] != accumulated_) listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+    listener.dropped(i, stored_[k]);
+    remove_at(k);
+  }
+  doomed_.clear();
+}
+
+template <class L>
+void LazyTrace::settle(L& listener) {
+  select_dead();
+  remove_doomed(listener);
+  const bool over_cap = index_.size() + staged_index_.size() > params_.cap;
+  if (over_cap) {
+    select_evictions();
+    remove_doomed(listener);
+    for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+      if (staged_bin_[k] >= 0) {
+        insert_staged(k);
+      } else {
+        listener.dropped(staged_index_[k], staged_value_[k]);  // never stored: nothing pending
+      }
+    }
+  } else {
+    for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+      count(bin_of(staged_value_[k]), +1);
+      insert_staged(k);
+    }
+  }
+  staged_index_.clear();
+  staged_value_.clear();
+}
+
+}  // namespace horde

@@ -1,0 +1,243 @@
+// The weights a learner updates along its eligibility trace: θ, optionally a gradient
+// correction vector w (GTD(λ), GQ(λ), Greedy-GQ(λ), the Off-PAC critic), and the trace e,
+// with the trace updates θ += a_θ·δ·e and w += a_w·δ·e deferred (see lazy_trace.h): a step
+// costs O(|features|) instead of O(|trace|). Also keeps eᵀw up to date incrementally
+// (E = Σ stored_k w_k and Q = Σ stored_k², exact again every kRefreshEvery steps), because
+// GTD-style corrections need eᵀw every step.
+//
+// Protocol of a step: flush() the indices whose weights you read (or use theta_at()),
+// decay(), add() ..., settle(), then read trace_dot_w() (new e, old w), then update(δ) and
+// the direct corrections add_theta()/add_w().
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/learners/lazy_trace.h"
+#include "core/learners/trace_params.h"
+#include "core/real.h"
+#include "core/sparse_vector.h"
+
+namespace horde {
+
+class TracedWeights {
+ public:
+  // memory weights in θ (and in w when with_correction); α_θ, α_w are the step sizes that
+  // update(δ) applies along e. Parameters are validated by the learners.
+  TracedWeights(std::size_t memory, Real alpha_theta, Real alpha_w, bool with_correction, const TraceParams& trace);
+
+  void start_episode();                          // e = 0 (pending updates applied first)
+  void flush(Index i) { Listener l = listener(); e_.flush(i, l); }  // θ_i (and w_i) exact in theta()/w() arrays
+  void flush(const SparseVector& phi);           // flush(i) for every index of phi
+  void flush_rows(const SparseVector& phi, Index actions) const;  // flush(i·A + b) for every index i of phi and b < A
+  // The bulk operations below work on the weights i·stride + offset for the indices i of phi
+  // (stride 1, offset 0: phi itself; stride A, offset a: φ(s, a) in the interleaved layout).
+  // Indices must be in range (the learners check them before a step changes anything).
+  void add_scaled(const SparseVector& phi, Index stride, Index offset, Real c);        // e += c·φ
+  // e += c·φ, returning θᵀφ with θ as before (and *w_dot = wᵀφ when given): one pass that
+  // flushes, reads and adds. Call between decay() and settle().
+  Real add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c, Real* w_dot);
+  Real dot(const SparseVector& phi, Index stride, Index offset) const;  // θᵀφ, exact, without flushing
+  void add_theta_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;  // θ += c·φ
+  void add_w_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;      // w += c·φ
+  Real theta_at(Index i) const noexcept {        // exact θ_i without flushing
+    return theta_[i] + static_cast<Real>(alpha_theta_ * e_.pending(i));
+  }
+  const Real* theta() const noexcept { return theta_.data(); }  // exact where flushed
+  const Real* w() const noexcept { return w_.data(); }          // exact where flushed
+
+  void decay(Real factor) { Listener l = listener(); e_.decay(factor, l); }  // e = factor·e
+  void add(Index i, Real value);                 // e_i += value (or = value, replacing)
+  void add_row(Index first, Index count, const Real* values);  // add(first + b, values[b]) for b < count
+  void settle() { Listener l = listener(); e_.settle(l); }        // threshold and cap
+  Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
+  void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
+  void add_theta(Index i, Real amount) noexcept { theta_[i] += amount; }  // θ_i += amount
+  void add_w(Index i, Real amount) noexcept;     // w_i += amount (keeps eᵀw right)
+
+  std::span<const Real> theta_span() const;      // θ, all pending updates applied (O(|e|) once)
+  std::span<const Real> w_span() const;          // w, likewise
+  void set_theta(std::span<const Real> theta);   // θ = theta (pending updates dropped); size = memory
+  const LazyTrace& trace() const noexcept { return e_; }
+  std::size_t memory() const noexcept { return theta_.size(); }
+
+ private:
+  static constexpr std::uint64_t kRefreshEvery = 1024;  // steps between exact recomputations of E, Q
+
+  // Receives the deferred updates of e_ (see NoTraceListener).
+  struct Listener {
+    TracedWeights* owner;
+    void flush(Index i, double pending) noexcept;
+    void dropped(Index i, Real stored) noexcept;
+    void rescaled(Real factor) noexcept;
+    void cleared() noexcept;
+  };
+  void refresh() const;  // applies all pending updates and recomputes E and Q exactly
+  // A listener for this object, made per call (not stored) so that copies and moves of a
+  // learner stay correct.
+  Listener listener() const noexcept { return Listener{const_cast<TracedWeights*>(this)}; }
+
+  mutable std::vector<Real> theta_;  // θ, lagging the truth by the pending updates (mutable: flushing is logically const)
+  mutable std::vector<Real> w_;      // w (empty without correction)
+  mutable LazyTrace e_;
+  double alpha_theta_;
+  double alpha_w_;
+  bool with_correction_;
+  mutable double e_dot_w_ = 0;       // E = Σ stored_k w_k (true w)
+  mutable double stored_squares_ = 0;  // Q = Σ stored_k²
+  std::uint64_t steps_ = 0;
+};
+
+inline void TracedWeights::Listener::flush(Index i, double pending) noexcept {
+  TracedWeights& t = *owner;
+  t.theta_[i] += static_cast<Real>(t.alpha_theta_ * pending);
+  if (t.with_correction_) t.w_[i] += static_cast<Real>(t.alpha_w_ * pending);
+}
+
+inline void TracedWeights::Listener::dropped(Index i, Real stored) noexcept {
+  TracedWeights& t = *owner;
+  if (!t.with_correction_) return;
+  t.e_dot_w_ -= static_cast<double>(stored) * t.w_[i];  // w_i is exact: flushed just before
+  t.stored_squares_ -= static_cast<double>(stored) * stored;
+}
+
+inline void TracedWeights::Listener::rescaled(Real factor) noexcept {
+  TracedWeights& t = *owner;
+  t.e_dot_w_ *= factor;
+  t.stored_squares_ *= static_cast<double>(factor) * factor;
+}
+
+inline void TracedWeights::Listener::cleared() noexcept {
+  owner->e_dot_w_ = 0;
+  owner->stored_squares_ = 0;
+}
+
+inline void TracedWeights::add(Index i, Real value) {
+  Listener l = listener();
+  const StoredChange c = e_.add(i, value, l);  // flushes i first: w_i is exact
+  if (!with_correction_) return;
+  e_dot_w_ += (static_cast<double>(c.after) - c.before) * w_[i];
+  stored_squares_ += static_cast<double>(c.after) * c.after - static_cast<double>(c.before) * c.before;
+}
+
+inline void TracedWeights::add_row(Index first, Index count, const Real* values) {
+  if (with_correction_) {  // E and Q need each change: entry by entry
+    for (Index b = 0; b < count; ++b) add(first + b, values[b]);
+    return;
+  }
+  Listener l = listener();
+  e_.add_row(first, count, values, l);
+}
+
+inline void TracedWeights::flush(const SparseVector& phi) {
+  Listener l = listener();
+  for (std::size_t k = 0; k < phi.size(); ++k) e_.flush(phi.index(k), l);
+}
+
+inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) const {
+  Listener l = listener();
+  const Index* idx = phi.indices();
+  const std::size_t n = phi.size();
+  switch (actions) {  // the paper's 12 actions, and a few small counts, get a fixed-size row test
+    case 3:
+      for (std::size_t k = 0; k < n; ++k) e_.flush_row<3>(idx[k] * 3, l);
+      return;
+    case 4:
+      for (std::size_t k = 0; k < n; ++k) e_.flush_row<4>(idx[k] * 4, l);
+      return;
+    case 8:
+      for (std::size_t k = 0; k < n; ++k) e_.flush_row<8>(idx[k] * 8, l);
+      return;
+    case 12:
+      for (std::size_t k = 0; k < n; ++k) e_.flush_row<12>(idx[k] * 12, l);
+      return;
+    default:
+      for (std::size_t k = 0; k < n; ++k) e_.flush_row(idx[k] * actions, actions, l);
+  }
+}
+
+inline void TracedWeights::add_scaled(const SparseVector& phi, Index stride, Index offset, Real c) {
+  Listener l = listener();
+  if (c == 0 && e_.kind() == TraceKind::accumulating) return;  // e += 0
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  const std::size_t n = phi.size();
+  if (!with_correction_) {
+    for (std::size_t k = 0; k < n; ++k) e_.add(idx[k] * stride + offset, c * val[k], l);
+    return;
+  }
+  double e_dot_w = 0, squares = 0;  // local sums: the loop keeps them in registers
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index i = idx[k] * stride + offset;
+    const StoredChange change = e_.add(i, c * val[k], l);  // flushes i first: w_i is exact
+    const double before = change.before, after = change.after;
+    e_dot_w += (after - before) * w_[i];
+    squares += after * after - before * before;
+  }
+  e_dot_w_ += e_dot_w;
+  stored_squares_ += squares;
+}
+
+inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c,
+                                              Real* w_dot) {
+  Listener l = listener();
+  const Real* theta = theta_.data();
+  const Real* w = w_.data();
+  Real theta_sum = 0, w_sum = 0;
+  double e_dot_w = 0, squares = 0;  // local sums: the loop keeps them in registers
+  if (with_correction_) {
+    e_.add_each(phi, stride, offset, c, l, [&](Index i, Real x, StoredChange change) {
+      theta_sum += x * theta[i];
+      const Real wi = w[i];
+      w_sum += x * wi;
+      const double before = change.before, after = change.after;
+      e_dot_w += (after - before) * wi;
+      squares += after * after - before * before;
+    });
+    e_dot_w_ += e_dot_w;
+    stored_squares_ += squares;
+  } else {
+    e_.add_each(phi, stride, offset, c, l, [&](Index i, Real x, StoredChange) { theta_sum += x * theta[i]; });
+  }
+  if (w_dot) *w_dot = w_sum;
+  return theta_sum;
+}
+
+inline Real TracedWeights::dot(const SparseVector& phi, Index stride, Index offset) const {
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  const Real* theta = theta_.data();
+  Real sum = 0;
+  for (std::size_t k = 0; k < phi.size(); ++k) {
+    const Index i = idx[k] * stride + offset;
+    sum += val[k] * (theta[i] + static_cast<Real>(alpha_theta_ * e_.pending(i)));
+  }
+  return sum;
+}
+
+inline void TracedWeights::add_theta_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept {
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  for (std::size_t k = 0; k < phi.size(); ++k) theta_[idx[k] * stride + offset] += c * val[k];
+}
+
+inline void TracedWeights::add_w_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept {
+  const Index* idx = phi.indices();
+  const Real* val = phi.values();
+  double e_dot_w = 0;
+  for (std::size_t k = 0; k < phi.size(); ++k) {
+    const Index i = idx[k] * stride + offset;
+    const Real amount = c * val[k];
+    w_[i] += amount;
+    e_dot_w += static_cast<double>(e_.stored_at(i)) * amount;
+  }
+  e_dot_w_ += e_dot_w;
+}
+
+inline void TracedWeights::add_w(Index i, Real amount) noexcept {
+  w_[i] += amount;
+  e_dot_w_ += static_cast<double>(e_.stored_at(i)) * amount;
+}
+
+}  // namespace horde

@@ -1,0 +1,58 @@
+// RUPEE (White 2015, §8.4.2), a learning-progress monitor of one demon, exactly ALGORITHMS.md:
+//   h += α_h(δe − (hᵀφ)φ),  τ = (1−β₀)τ + β₀,  β = β₀/τ,  d̄ = (1−β)d̄ + βδe,
+//   RUPEE = sqrt(|hᵀd̄|),   defaults α_h = 5α, β₀ = α/30 (α: the demon's step size).
+// d̄ is dense, but a step costs O(|φ| + |e|): d̄ is stored as κ·D (the (1−β) decay scales κ)
+// and hᵀd̄ = κ·P with P = Σ_i h_i D_i kept up to date on the entries a step changes. P is
+// recomputed exactly (one dense pass) every `refresh_every` steps and when κ is renormalised.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/learners/lazy_trace.h"
+#include "core/real.h"
+#include "core/sparse_vector.h"
+
+namespace horde {
+
+struct RupeeParams {
+  Index memory = 0;                        // size of the demon's weight vector (>= 1)
+  Real alpha = 0;                          // the demon's step size α (> 0): sets the defaults
+  std::optional<Real> alpha_h;             // step size of h (> 0); unset: 5α
+  std::optional<Real> beta0;               // β₀ in (0, 1]; unset: α/30
+  std::uint64_t refresh_every = 100000;    // steps between exact recomputations of hᵀd̄ (>= 1)
+};
+
+class Rupee {
+ public:
+  explicit Rupee(const RupeeParams& params);  // InvalidParameter on a bad parameter
+
+  // One step with the demon's δ, its features φ_t (in weight space: φ(S,A) for action values)
+  // and its trace e_t after the update; returns RUPEE. InvalidParameter if e's memory differs.
+  Real update(Real delta, const SparseVector& phi, const LazyTrace& e);
+  void reset() noexcept;                                // h = d̄ = 0, τ = 0 (a new run)
+
+  Real value() const noexcept { return value_; }          // RUPEE after the last update
+  Real alpha_h() const noexcept { return alpha_h_; }      // α_h in use
+  Real beta0() const noexcept { return beta0_; }          // β₀ in use
+  Real h_at(Index i) const noexcept { return h_[i]; }     // h_i (for tests)
+  Real dbar_at(Index i) const noexcept { return kappa_ * d_[i]; }  // d̄_i (for tests)
+
+ private:
+  void refresh() noexcept;  // D *= κ, κ = 1, P = Σ h_i D_i exactly
+
+  Index memory_;
+  Real alpha_h_;
+  Real beta0_;
+  std::uint64_t refresh_every_;
+  std::vector<Real> h_;   // h
+  std::vector<Real> d_;   // D, with d̄ = κ·D
+  double kappa_ = 1;      // common scale of d̄
+  double product_ = 0;    // P = Σ h_i D_i
+  double tau_ = 0;        // τ
+  Real value_ = 0;        // RUPEE
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace horde

@@ -1,0 +1,187 @@
+#include "core/learners/lazy_trace.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/check.h"
+#include "core/rng.h"
+#include "core/sparse_trace.h"
+#include "lazy_trace_bursts.h"
+
+namespace horde {
+namespace {
+
+SparseVector features(std::initializer_list<std::pair<Index, Real>> entries) {
+  SparseVector v(entries.size());
+  for (auto [i, x] : entries) v.push(i, x);
+  return v;
+}
+
+TraceParams params(std::size_t cap, Real threshold, TraceKind kind = TraceKind::accumulating) {
+  TraceParams p;
+  p.cap = cap;
+  p.threshold = threshold;
+  p.kind = kind;
+  return p;
+}
+
+// One step of the learners' protocol.
+void step(LazyTrace& e, Real factor, const SparseVector& phi, Real c) {
+  e.decay(factor);
+  e.add(phi, c);
+  e.settle();
+}
+
+TEST(LazyTrace, AccumulatesAndDecaysLikeTheEquations) {
+  LazyTrace e(10, params(100, 0));
+  step(e, 0.9, features({{1, 1}, {2, 1}}), 0.5);  // e = 0.5 φ
+  step(e, 0.8, features({{2, 1}, {3, 2}}), 1.0);  // e = 0.8 e + φ
+  EXPECT_NEAR(e.value_at(1), 0.4, 1e-15);
+  EXPECT_NEAR(e.value_at(2), 1.4, 1e-15);
+  EXPECT_NEAR(e.value_at(3), 2.0, 1e-15);
+  EXPECT_EQ(e.value_at(4), 0.0);
+  EXPECT_EQ(e.size(), 3u);
+  std::vector<Real> w(10, 1);
+  w[3] = 2;
+  EXPECT_NEAR(e.dot(w.data()), 0.4 + 1.4 + 4.0, 1e-14);
+  double sum = 0;
+  e.for_each([&](Index, Real v) { sum += v; });
+  EXPECT_NEAR(sum, 3.8, 1e-14);
+}
+
+TEST(LazyTrace, ReplacingOverwritesActiveEntries) {
+  LazyTrace e(10, params(100, 0, TraceKind::replacing));
+  step(e, 1, features({{1, 1}}), 1.0);
+  step(e, 0.5, features({{1, 1}, {2, 1}}), 1.0);
+  EXPECT_NEAR(e.value_at(1), 1.0, 1e-15);  // replaced, not 1.5
+  EXPECT_NEAR(e.value_at(2), 1.0, 1e-15);
+}
+
+TEST(LazyTrace, ZeroFactorClears) {
+  LazyTrace e(10, params(100, 0));
+  step(e, 1, features({{1, 1}, {2, 1}}), 1.0);
+  step(e, 0, features({{3, 1}}), 2.0);
+  EXPECT_EQ(e.size(), 1u);
+  EXPECT_EQ(e.value_at(1), 0.0);
+  EXPECT_EQ(e.value_at(3), 2.0);
+}
+
+TEST(LazyTrace, CapKeepsTheLargestMagnitudesAndTheLowerIndexOnTies) {
+  LazyTrace e(100, params(3, 0));
+  step(e, 1, features({{10, 5}, {20, 1}, {30, -4}, {40, 2}, {50, 3}}), 1.0);
+  EXPECT_EQ(e.size(), 3u);
+  EXPECT_DOUBLE_EQ(e.value_at(10), 5);
+  EXPECT_DOUBLE_EQ(e.value_at(30), -4);
+  EXPECT_DOUBLE_EQ(e.value_at(50), 3);
+  EXPECT_EQ(e.evictions(), 2u);
+  // Four equal magnitudes for three places: the highest index (40) goes.
+  LazyTrace t(100, params(3, 0));
+  step(t, 1, features({{40, 1}, {10, -1}, {30, 1}, {20, 1}}), 1.0);
+  EXPECT_EQ(t.size(), 3u);
+  EXPECT_EQ(t.value_at(40), 0.0);
+  EXPECT_EQ(t.value_at(10), -1.0);
+  EXPECT_EQ(t.value_at(20), 1.0);
+  EXPECT_EQ(t.value_at(30), 1.0);
+}
+
+TEST(LazyTrace, ThresholdDropsDecayedEntriesButKeepsFreshOnes) {
+  LazyTrace e(10, params(100, 0.1));
+  step(e, 1, features({{1, 1}, {2, 0.05}}), 1.0);  // 0.05 is fresh: kept this step (as SparseTrace)
+  EXPECT_EQ(e.size(), 2u);
+  step(e, 0.5, features({{3, 1}}), 1.0);  // 1 -> 0.5 kept, 0.05 -> 0.025 dropped
+  EXPECT_EQ(e.size(), 2u);
+  EXPECT_EQ(e.value_at(2), 0.0);
+  EXPECT_DOUBLE_EQ(e.value_at(1), 0.5);
+  // A dead entry that is added again restarts from the new value (it was dropped on decay).
+  step(e, 0.15, features({{1, 1}}), 1.0);  // 0.5*0.15 = 0.075 < 0.1: dead, then + 1
+  EXPECT_DOUBLE_EQ(e.value_at(1), 1.0);
+  EXPECT_DOUBLE_EQ(e.value_at(3), 0.15);  // untouched but 0.15 >= 0.1: kept
+}
+
+TEST(LazyTrace, RejectsBadParameters) {
+  EXPECT_THAT([] { LazyTrace(0, TraceParams{}); },
+              testing::ThrowsMessage<InvalidParameter>(testing::HasSubstr("LazyTrace: memory = 0: expected an integer >= 1")));
+  EXPECT_THAT([] { LazyTrace(10, params(0, 0)); },
+              testing::ThrowsMessage<InvalidParameter>(testing::HasSubstr("LazyTrace trace: cap = 0")));
+  EXPECT_THAT([] { LazyTrace(10, params(5, -1)); },
+              testing::ThrowsMessage<InvalidParameter>(testing::HasSubstr("threshold = -1: expected a finite value >= 0")));
+}
+
+// The same random steps through SparseTrace (the specification) and LazyTrace agree entry by
+// entry, with the cap and the threshold both active, overlapping features and ties.
+// Returns the evictions so that a caller can check the cap was exercised.
+std::uint64_t compare_with_sparse_trace(TraceKind kind, std::size_t cap, Real threshold, int steps, std::uint64_t seed) {
+  constexpr Index kMemory = 400;
+  SparseTrace reference(kMemory, cap, threshold, kind);
+  LazyTrace lazy(kMemory, params(cap, threshold, kind));
+  Rng rng(seed);
+  SparseVector phi(60);
+  std::vector<Index> active(40);
+  for (auto& i : active) i = static_cast<Index>(rng.below(kMemory));
+  for (int t = 0; t < steps; ++t) {
+    // Random-walk features: replace a fifth of the indices; values binary or graded.
+    for (auto& i : active)
+      if (rng.bernoulli(0.2)) i = static_cast<Index>(rng.below(kMemory));
+    phi.clear();
+    std::vector<bool> seen(kMemory, false);
+    for (Index i : active) {
+      if (seen[i]) continue;
+      seen[i] = true;
+      phi.push(i, rng.bernoulli(0.5) ? Real(1) : static_cast<Real>(rng.uniform(-2, 2)));
+    }
+    const Real factor = rng.bernoulli(0.05) ? Real(0) : static_cast<Real>(rng.uniform(0.2, 1.6));
+    const Real c = static_cast<Real>(rng.uniform(0.1, 2));
+    reference.scale_and_add(factor, phi, c);
+    step(lazy, factor, phi, c);
+    if (lazy.size() != reference.size()) {
+      ADD_FAILURE() << "step " << t << ": size " << lazy.size() << " != " << reference.size();
+      return 0;
+    }
+    for (Index i = 0; i < kMemory; ++i) {
+      if (std::abs(lazy.value_at(i) - reference.value_at(i)) > 1e-9 * (1 + std::abs(reference.value_at(i)))) {
+        ADD_FAILURE() << "step " << t << " index " << i << ": " << lazy.value_at(i) << " != " << reference.value_at(i);
+        return 0;
+      }
+    }
+  }
+  EXPECT_EQ(lazy.evictions(), reference.evictions());
+  return lazy.evictions();
+}
+
+TEST(LazyTrace, MatchesSparseTraceAccumulating) {
+  EXPECT_GT(compare_with_sparse_trace(TraceKind::accumulating, 120, 1e-3, 400, 1), 1000u);
+}
+TEST(LazyTrace, MatchesSparseTraceReplacing) {
+  EXPECT_GT(compare_with_sparse_trace(TraceKind::replacing, 120, 1e-3, 400, 2), 1000u);
+}
+TEST(LazyTrace, MatchesSparseTraceWithoutThreshold) {
+  EXPECT_GT(compare_with_sparse_trace(TraceKind::accumulating, 50, 0, 400, 3), 1000u);
+}
+TEST(LazyTrace, MatchesSparseTraceWithoutCapPressure) {
+  EXPECT_EQ(compare_with_sparse_trace(TraceKind::accumulating, 1000, 1e-2, 400, 4), 0u);
+}
+
+TEST(LazyTrace, MatchesSparseTraceBitForBitOnTiedBursts) {
+  using test::compare_dyadic_bursts;
+  EXPECT_GT(compare_dyadic_bursts(TraceKind::accumulating, 50, 0.01, 5), 10000u);
+  EXPECT_GT(compare_dyadic_bursts(TraceKind::replacing, 50, 0.01, 6), 10000u);
+  EXPECT_GT(compare_dyadic_bursts(TraceKind::accumulating, 200, 0, 7), 1000u);
+}
+
+TEST(LazyTrace, RenormalisesALongDecayWithoutLosingValues) {
+  LazyTrace e(10, params(100, 0));
+  step(e, 1, features({{1, 1}}), 1.0);
+  double expected = 1;
+  for (int t = 0; t < 300; ++t) {  // 0.5^300 would underflow a float scale; 2^-300 is fine in double
+    step(e, 0.5, features({{2, 1}}), 1.0);
+    expected *= 0.5;
+  }
+  EXPECT_NEAR(e.value_at(1) / expected, 1.0, 1e-12);
+  EXPECT_NEAR(e.value_at(2), 2.0, 1e-12);  // 1 + 0.5 + 0.25 + ...
+}
+
+}  // namespace
+}  // namespace horde
