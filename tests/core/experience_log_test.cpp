@@ -1,5 +1,6 @@
 // Recording a run's experience and replaying it: the same demons learn bit-identical
 // predictions offline; malformed files are rejected with the byte offset and what was expected.
+#include "tests/core/blueprint_helpers.h"
 #include "core/horde/experience_log.h"
 
 #include <gtest/gtest.h>
@@ -14,13 +15,7 @@
 namespace horde {
 namespace {
 
-PolicyDecl policy(std::string name, PolicyKind kind, std::vector<double> distribution = {}) {
-  PolicyDecl p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.distribution = std::move(distribution);
-  return p;
-}
+using testing::policy;
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("horde_" + std::to_string(::getpid()) + "_" + name)).string();

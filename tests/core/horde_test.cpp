@@ -1,6 +1,7 @@
 // The Horde runtime: a compiled model stepped on an environment. Demons learned through the
 // runtime's banks must match reference learners fed the same stream by hand; results must not
 // depend on the thread count; bad blueprints must be rejected with every problem listed.
+#include "tests/core/blueprint_helpers.h"
 #include "core/horde/horde.h"
 
 #include <gtest/gtest.h>
@@ -16,13 +17,7 @@
 namespace horde {
 namespace {
 
-PolicyDecl policy(std::string name, PolicyKind kind, std::vector<double> distribution = {}) {
-  PolicyDecl p;
-  p.name = std::move(name);
-  p.kind = kind;
-  p.distribution = std::move(distribution);
-  return p;
-}
+using testing::policy;
 
 SignalDecl constant(std::string name, double value) { return SignalDecl{std::move(name), value, nullptr}; }
 
