@@ -434,12 +434,16 @@ HordeBlueprint role_blueprint() {
   b.signals = {{"zero", 0.0, nullptr}, {"one", 1.0, nullptr}, {"decay", 0.8, nullptr}};
   for (int c = 0; c < 7; ++c) b.signals.push_back({"c" + std::to_string(c), 0.1 * (c + 1), nullptr});
   b.features = {{"phi", walk_tiles(1000001)}, {"psi", walk_tiles(state_memory_for(1000001, kRoles))}};
-  PolicyDecl explore{"explore", PolicyKind::epsilon_greedy};
+  PolicyDecl explore;
+  explore.name = "explore";
+  explore.kind = PolicyKind::epsilon_greedy;
   explore.demon = "role";
   explore.epsilon = 0.05;
   b.policies.push_back(explore);
   for (Index k = 0; k < kRoles; ++k) {
-    PolicyDecl always{"role" + std::to_string(k), PolicyKind::constant_action};
+    PolicyDecl always;
+    always.name = "role" + std::to_string(k);
+    always.kind = PolicyKind::constant_action;
     always.action = k;
     b.policies.push_back(always);
   }

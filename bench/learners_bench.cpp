@@ -16,8 +16,10 @@
 #include "core/learners/off_pac.h"
 #include "core/learners/td_lambda.h"
 #include "core/policies/epsilon_greedy_policy.h"
+#include "core/policies/gibbs_policy.h"
 #include "core/policies/perturbed_gibbs_policy.h"
 #include "core/rng.h"
+#include "core/sparse_trace.h"
 
 namespace horde {
 namespace {
@@ -214,12 +216,141 @@ void BM_OffPAC(benchmark::State& state) {
   state.counters["critic_trace"] = static_cast<double>(learner.critic_trace().size());
 }
 
+
+// ---- Baselines: the same steps written the straightforward way (core/sparse_trace.h,
+// every product over the whole trace each step, 12 separate state-action dot products),
+// as a same-machine reference for the learners above. Not used anywhere else.
+
+void BM_StraightforwardGTD(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  std::vector<Real> v(kMemory, 0), w(kMemory, 0);
+  SparseTrace e(kMemory, 2000);
+  const Real alpha_v = 0.01f / static_cast<Real>(active), alpha_w = 0.0001f * alpha_v;
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const Transition tr = paper_transition(rng);
+    const SparseVector& phi = phis[t % kSequence];
+    const SparseVector& next = phis[(t + 1) % kSequence];
+    const Real delta = tr.reward + tr.gamma_next * next.dot(v.data()) - phi.dot(v.data());
+    const Real w_phi = phi.dot(w.data());
+    e.scale_and_add(tr.rho * tr.gamma * tr.lambda, phi, tr.rho * tr.interest);
+    const Real ew = e.dot(w.data());
+    e.add_scaled_to(alpha_v * delta, v.data());
+    next.add_scaled_to(-alpha_v * tr.gamma_next * (1 - tr.lambda_next) * ew, v.data());
+    e.add_scaled_to(alpha_w * delta, w.data());
+    phi.add_scaled_to(-alpha_w * w_phi, w.data());
+    benchmark::DoNotOptimize(delta);
+    ++t;
+  }
+}
+
+// Greedy-GQ with one state-action feature vector per action, as RLLib builds them.
+void BM_StraightforwardGreedyGQ(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kStateMemory, 1);
+  const Index memory = kStateMemory * kActions;
+  std::vector<Real> theta(memory, 0), w(memory, 0), q(kActions), probs(kActions);
+  SparseTrace e(memory, 2000);
+  std::vector<SparseVector> sa(kActions, SparseVector(active)), sa_next(kActions, SparseVector(active));
+  const Real alpha = 0.01f / static_cast<Real>(active), alpha_w = 0.001f * alpha;
+  const EpsilonGreedyPolicy behaviour(kActions, 0.05f);
+  auto encode = [&](const SparseVector& phi, std::vector<SparseVector>& out) {
+    for (Index a = 0; a < kActions; ++a) {
+      out[a].clear();
+      for (std::size_t k = 0; k < phi.size(); ++k) out[a].push(phi.index(k) * kActions + a, phi.value(k));
+    }
+  };
+  auto greedy = [&](const std::vector<SparseVector>& x) {
+    Index best = 0;
+    Real best_q = x[0].dot(theta.data());
+    for (Index a = 1; a < kActions; ++a) {
+      const Real qa = x[a].dot(theta.data());
+      if (qa > best_q) best = a, best_q = qa;
+    }
+    return best;
+  };
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    encode(phis[t % kSequence], sa);
+    for (Index a = 0; a < kActions; ++a) q[a] = sa[a].dot(theta.data());
+    const Index action = behaviour.sample(q, probs, rng);
+    const Transition tr = paper_transition(rng);
+    const Index best = greedy(sa);
+    encode(phis[(t + 1) % kSequence], sa_next);
+    const Index best_next = greedy(sa_next);
+    const Real rho = action == best ? 1 / probs[action] : 0;
+    const Real delta = tr.reward + tr.gamma_next * sa_next[best_next].dot(theta.data()) - sa[action].dot(theta.data());
+    const Real w_phi = sa[action].dot(w.data());
+    e.scale_and_add(tr.gamma * tr.lambda * rho, sa[action], tr.interest);
+    const Real ew = e.dot(w.data());
+    e.add_scaled_to(alpha * delta, theta.data());
+    sa_next[best_next].add_scaled_to(-alpha * tr.gamma_next * (1 - tr.lambda_next) * ew, theta.data());
+    e.add_scaled_to(alpha_w * delta, w.data());
+    sa[action].add_scaled_to(-alpha_w * w_phi, w.data());
+    benchmark::DoNotOptimize(delta);
+    ++t;
+  }
+}
+
+// Off-PAC with the actor gradient built as a sparse vector of A·|ψ| entries and added to a
+// SparseTrace (whose cap then runs one nth_element over ~5000 entries per step).
+void BM_StraightforwardOffPAC(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  const auto psis = random_walk_features(active, kStateMemory, 2);
+  std::vector<Real> v(kMemory, 0), w(kMemory, 0), u(kStateMemory * kActions, 0), pref(kActions), pi(kActions),
+      probs(kActions);
+  SparseTrace ev(kMemory, 2000), eu(kStateMemory * kActions, 2000);
+  SparseVector grad(active * kActions);
+  const Real alpha_v = 0.01f / static_cast<Real>(active), alpha_w = 0.0001f * alpha_v;
+  const Real alpha_u = 0.001f / static_cast<Real>(active);
+  const PerturbedGibbsPolicy behaviour(kActions);
+  const GibbsPolicy target(kActions);
+  Rng rng(7);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const SparseVector& psi = psis[t % kSequence];
+    for (Index b = 0; b < kActions; ++b) {
+      pref[b] = 0;
+      for (std::size_t k = 0; k < psi.size(); ++k) pref[b] += u[psi.index(k) * kActions + b] * psi.value(k);
+    }
+    const Index action = behaviour.sample(pref, probs, rng);
+    target.probabilities(pref, pi);
+    const Transition tr = paper_transition(rng);
+    const Real rho = pi[action] / probs[action];
+    const SparseVector& phi = phis[t % kSequence];
+    const SparseVector& next = phis[(t + 1) % kSequence];
+    const Real delta = tr.reward + tr.gamma_next * next.dot(v.data()) - phi.dot(v.data());
+    const Real w_phi = phi.dot(w.data());
+    ev.scale_and_add(rho * tr.gamma * tr.lambda, phi, rho * tr.interest);
+    const Real ew = ev.dot(w.data());
+    ev.add_scaled_to(alpha_v * delta, v.data());
+    next.add_scaled_to(-alpha_v * tr.gamma_next * (1 - tr.lambda_next) * ew, v.data());
+    ev.add_scaled_to(alpha_w * delta, w.data());
+    phi.add_scaled_to(-alpha_w * w_phi, w.data());
+    grad.clear();
+    for (std::size_t k = 0; k < psi.size(); ++k)
+      for (Index b = 0; b < kActions; ++b)
+        grad.push(psi.index(k) * kActions + b, psi.value(k) * ((b == action ? 1.0f : 0.0f) - pi[b]));
+    eu.scale_and_add(rho * tr.gamma * tr.lambda, grad, rho);
+    eu.add_scaled_to(alpha_u * delta, u.data());
+    benchmark::DoNotOptimize(delta);
+    ++t;
+  }
+}
+
 BENCHMARK(BM_TDLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_GTDLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_EmphaticTD)->Arg(289)->Arg(609);
 BENCHMARK(BM_GQLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_GreedyGQ)->Arg(289)->Arg(609);
 BENCHMARK(BM_OffPAC)->Arg(289)->Arg(609);
+BENCHMARK(BM_StraightforwardGTD)->Arg(289)->Arg(609);
+BENCHMARK(BM_StraightforwardGreedyGQ)->Arg(289)->Arg(609);
+BENCHMARK(BM_StraightforwardOffPAC)->Arg(289)->Arg(609);
 
 }  // namespace
 }  // namespace horde

@@ -4,6 +4,9 @@
 //   e_t = ρ_t(γ_t λ_t e_{t−1} + M_t φ_t)
 //   δ_t = r' + (1−γ')z' + γ' θᵀφ' − θᵀφ,  θ += α δ e
 // with γ_t = t.gamma, λ_t = t.lambda, I_t = t.interest, ρ_t = t.rho.
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <span>

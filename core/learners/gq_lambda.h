@@ -7,6 +7,9 @@
 // State-action features use the interleaved layout of core/features/action_features.h:
 // state feature i under action a is weight i·A + a, so the A values of a feature are
 // contiguous. The caller passes state features φ(s) (indices below state_memory).
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <span>

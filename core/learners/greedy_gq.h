@@ -9,6 +9,9 @@
 //   w += α_w(δe − (wᵀφ(S,A))φ(S,A))
 // Same interleaved state-action layout as GQLambda (weight i·A + a). Transition::rho is
 // ignored: ρ is computed here from π_b(A|S).
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <span>

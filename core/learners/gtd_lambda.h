@@ -3,8 +3,10 @@
 //   e = ρ(Iφ + γλe)
 //   v += α_v(δe − γ'(1−λ')(eᵀw)φ')
 //   w += α_w(δe − (wᵀφ)φ)
-// eᵀw and wᵀφ use w before this step's update. The δe parts are deferred (traced_weights.h),
-// so a step costs O(|φ| + |φ'|) plus the trace's evictions, not O(|e|).
+// eᵀw and wᵀφ use w before this step's update (eᵀw is kept incrementally).
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <span>

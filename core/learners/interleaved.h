@@ -12,15 +12,6 @@
 
 namespace horde {
 
-// θᵀφ(s, a) = Σ_k φ_k θ[i_k·A + a].
-inline Real dot_action(const Real* theta, const SparseVector& phi, Index a, Index actions) noexcept {
-  const Index* idx = phi.indices();
-  const Real* val = phi.values();
-  Real sum = 0;
-  for (std::size_t k = 0; k < phi.size(); ++k) sum += val[k] * theta[static_cast<std::size_t>(idx[k]) * actions + a];
-  return sum;
-}
-
 // Four Reals as one packed value (GCC/Clang vector extension; SSE on x86-64).
 using Real4 = Real __attribute__((vector_size(4 * sizeof(Real))));
 
@@ -75,24 +66,6 @@ inline void action_values(const Real* theta, const SparseVector& phi, Index acti
     const Real* row = theta + static_cast<std::size_t>(idx[k]) * actions;
     const Real x = val[k];
     for (Index b = 0; b < actions; ++b) out[b] += x * row[b];
-  }
-}
-
-// θ[i_k·A + a] += scale·φ_k for every feature k.
-inline void add_action(Real* theta, const SparseVector& phi, Index a, Index actions, Real scale) noexcept {
-  const Index* idx = phi.indices();
-  const Real* val = phi.values();
-  for (std::size_t k = 0; k < phi.size(); ++k) theta[static_cast<std::size_t>(idx[k]) * actions + a] += scale * val[k];
-}
-
-// θ[i_k·A + b] += scale·φ_k·p[b] for every feature k and action b: θ += scale·Σ_b p_b φ(s, b).
-inline void add_expected(Real* theta, const SparseVector& phi, const Real* p, Index actions, Real scale) noexcept {
-  const Index* idx = phi.indices();
-  const Real* val = phi.values();
-  for (std::size_t k = 0; k < phi.size(); ++k) {
-    Real* row = theta + static_cast<std::size_t>(idx[k]) * actions;
-    const Real x = scale * val[k];
-    for (Index b = 0; b < actions; ++b) row[b] += x * p[b];
   }
 }
 

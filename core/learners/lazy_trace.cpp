@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <string>
 
@@ -134,18 +133,26 @@ void LazyTrace::select_evictions() {
   std::size_t from_cut = excess - (cut > 0 ? count_up_to(cut - 1) : 0);  // >= 1
   candidates_.clear();
   std::size_t staged_at_or_below = 0;
+  run_bin = -1;
+  run = 0;
   for (std::size_t k = 0; k < staged_index_.size(); ++k) {
     const int b = staged_bin_[k];
     if (b > cut) continue;
     ++staged_at_or_below;
-    if (b < cut) {  // dropped before it was ever stored
+    if (b < cut) {  // dropped before it was ever stored (histogram runs counted at once)
       slot_[staged_index_[k]] = kAbsent;
-      count(b, -1);
       staged_bin_[k] = -1;
+      if (b != run_bin) {
+        if (run) count(run_bin, -run);
+        run_bin = b;
+        run = 0;
+      }
+      ++run;
     } else {
       candidates_.push_back({std::abs(staged_value_[k]), staged_index_[k], -1 - static_cast<std::int32_t>(k)});
     }
   }
+  if (run) count(run_bin, -run);
   doomed_.clear();
   if (at_or_below > staged_at_or_below) scan_stored(cut);  // some stored entries are at or below the cut bin
   const bool clamped = cut == 0 || cut == kBins - 1;  // (double) bins that lump exponents together
@@ -160,6 +167,7 @@ void LazyTrace::select_evictions() {
     std::nth_element(candidates_.begin() + static_cast<std::ptrdiff_t>(sure),
                      candidates_.begin() + static_cast<std::ptrdiff_t>(from_cut - 1), candidates_.end(), drops_first);
   const std::size_t scanned = doomed_.size();
+  int staged_losers = 0;  // all in the cut bin: counted out of the histogram at once
   for (std::size_t c = 0; c < from_cut; ++c) {
     const Candidate& loser = candidates_[c];
     if (loser.where >= 0) {
@@ -167,10 +175,11 @@ void LazyTrace::select_evictions() {
     } else {
       const std::size_t k = static_cast<std::size_t>(-1 - loser.where);
       slot_[staged_index_[k]] = kAbsent;
-      count(staged_bin_[k], -1);
       staged_bin_[k] = -1;
+      ++staged_losers;
     }
   }
+  if (staged_losers) count(cut, -staged_losers);
   if (doomed_.size() > scanned && scanned > 0) {  // two ascending runs: merge them
     std::sort(doomed_.begin() + static_cast<std::ptrdiff_t>(scanned), doomed_.end());
     merged_.resize(doomed_.size());
@@ -229,42 +238,7 @@ Real LazyTrace::lower_edge(int bin) noexcept {
 #endif
 }
 
-std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
-  // Counts the distinct magnitudes in a small open-addressing table (tied values are the
-  // rule in a cut bin: an actor's gradient repeats -ρ·x·π(b) for every feature with the same
-  // x). Returns kNoSplit when there are too many; else partitions candidates_ into
-  // [below the cut magnitude | equal to it] and returns how many are below.
-  constexpr std::size_t kSlots = 128, kMaxDistinct = 64;
-  Real keys[kSlots];
-  std::uint32_t counts[kSlots] = {};
-  std::size_t distinct = 0;
-  for (const Candidate& c : candidates_) {
-    std::size_t h = static_cast<std::size_t>(std::hash<Real>{}(c.magnitude) * 0x9e3779b97f4a7c15ull >> 57);
-    while (counts[h] != 0 && keys[h] != c.magnitude) h = (h + 1) & (kSlots - 1);
-    if (counts[h] == 0) {
-      if (++distinct > kMaxDistinct) return kNoSplit;
-      keys[h] = c.magnitude;
-    }
-    ++counts[h];
-  }
-  // The distinct magnitudes in increasing order, with their counts.
-  std::pair<Real, std::uint32_t> order[kMaxDistinct];
-  std::size_t m = 0;
-  for (std::size_t h = 0; h < kSlots; ++h)
-    if (counts[h] != 0) order[m++] = {keys[h], counts[h]};
-  std::sort(order, order + m);
-  std::size_t below = 0, j = 0;
-  while (below + order[j].second < from_cut) below += order[j++].second;
-  const Real cut = order[j].first;
-  auto end_below = std::partition(candidates_.begin(), candidates_.end(), [cut](const Candidate& c) { return c.magnitude < cut; });
-  auto end_at = std::partition(end_below, candidates_.end(), [cut](const Candidate& c) { return c.magnitude == cut; });
-  candidates_.erase(end_at, candidates_.end());
-  return below;
-}
-
 std::size_t LazyTrace::refine_candidates(std::size_t from_cut) {
-  const std::size_t split = split_by_magnitude(from_cut);
-  if (split != kNoSplit) return split;
   // All candidates share the cut bin; the following bits of |stored|, a digit at a time,
   // order them further (a radix select). At each level those below the digit's cut are sure
   // losers, those above it stay, and only the entries at the cut go on:

@@ -148,8 +148,6 @@ class LazyTrace {
   void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
   void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
   static Real lower_edge(int bin) noexcept;        // smallest |x| with bin_of(x) >= bin
-  static constexpr std::size_t kNoSplit = ~std::size_t{0};
-  std::size_t split_by_magnitude(std::size_t from_cut);  // exact cut by distinct magnitudes, or kNoSplit
   std::size_t refine_candidates(std::size_t from_cut);  // shrinks a large cut bin digit by digit; returns the sure losers
   template <class L>
   void remove_doomed(L& listener);                 // flush, report and remove doomed_ (ascending positions)

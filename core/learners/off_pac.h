@@ -8,6 +8,9 @@
 // Actor trace decay d (ActorTraceDecay): γ(S_t)λ(S_t) by default, as in the critic; the
 // paper's Algorithm 2 writes γ(S_t)λ(S_{t+1}); RLLib uses λ alone. λ is the transition's
 // unless actor_lambda is set. Transition::rho is ignored: ρ is computed here.
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,9 @@
 // TD(λ), on-policy state-value prediction ("nexting"), exactly ALGORITHMS.md:
 //   δ = r' + (1−γ')z' + γ' vᵀφ' − vᵀφ,   e = γλe + Iφ,   v += α δ e.
 // Transition::rho is ignored (on-policy by definition; use GTD(λ) off-policy).
+// Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
+// plus the trace's evictions, not O(|e|); const reads may apply deferred updates internally
+// (logically const), so one learner must not be used from two threads at once.
 #pragma once
 
 #include <span>

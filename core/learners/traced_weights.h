@@ -5,9 +5,11 @@
 // (E = Σ stored_k w_k and Q = Σ stored_k², exact again every kRefreshEvery steps), because
 // GTD-style corrections need eᵀw every step.
 //
-// Protocol of a step: flush() the indices whose weights you read (or use theta_at()),
-// decay(), add() ..., settle(), then read trace_dot_w() (new e, old w), then update(δ) and
-// the direct corrections add_theta()/add_w().
+// A step: decay(f); add_scaled_and_dot(φ, ...) (which also reads θᵀφ, wᵀφ) or add_row();
+// settle(); trace_dot_w() (new e, old w); update(δ); then the direct corrections
+// add_theta_scaled()/add_w_scaled(). Reads of θ: theta_at()/dot() (exact, no writes), or
+// flush()/flush_rows() and then the raw theta() array (for contiguous row passes).
+// Copies and moves are safe (nothing points back into the object).
 #pragma once
 
 #include <cstdint>
@@ -29,12 +31,10 @@ class TracedWeights {
 
   void start_episode();                          // e = 0 (pending updates applied first)
   void flush(Index i) { Listener l = listener(); e_.flush(i, l); }  // θ_i (and w_i) exact in theta()/w() arrays
-  void flush(const SparseVector& phi);           // flush(i) for every index of phi
   void flush_rows(const SparseVector& phi, Index actions) const;  // flush(i·A + b) for every index i of phi and b < A
   // The bulk operations below work on the weights i·stride + offset for the indices i of phi
   // (stride 1, offset 0: phi itself; stride A, offset a: φ(s, a) in the interleaved layout).
   // Indices must be in range (the learners check them before a step changes anything).
-  void add_scaled(const SparseVector& phi, Index stride, Index offset, Real c);        // e += c·φ
   // e += c·φ, returning θᵀφ with θ as before (and *w_dot = wᵀφ when given): one pass that
   // flushes, reads and adds. Call between decay() and settle().
   Real add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c, Real* w_dot);
@@ -48,17 +48,16 @@ class TracedWeights {
   const Real* w() const noexcept { return w_.data(); }          // exact where flushed
 
   void decay(Real factor) { Listener l = listener(); e_.decay(factor, l); }  // e = factor·e
-  void add(Index i, Real value);                 // e_i += value (or = value, replacing)
+  void add(Index i, Real value);                 // e_i += value (or = value, replacing); keeps E, Q
   void add_row(Index first, Index count, const Real* values);  // add(first + b, values[b]) for b < count
   void settle() { Listener l = listener(); e_.settle(l); }        // threshold and cap
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
   void add_theta(Index i, Real amount) noexcept { theta_[i] += amount; }  // θ_i += amount
-  void add_w(Index i, Real amount) noexcept;     // w_i += amount (keeps eᵀw right)
 
   std::span<const Real> theta_span() const;      // θ, all pending updates applied (O(|e|) once)
   std::span<const Real> w_span() const;          // w, likewise
-  void set_theta(std::span<const Real> theta);   // θ = theta (pending updates dropped); size = memory
+  void set_theta(std::span<const Real> theta);   // θ = theta (pending updates flushed first, then overwritten)
   const LazyTrace& trace() const noexcept { return e_; }
   std::size_t memory() const noexcept { return theta_.size(); }
 
@@ -130,11 +129,6 @@ inline void TracedWeights::add_row(Index first, Index count, const Real* values)
   e_.add_row(first, count, values, l);
 }
 
-inline void TracedWeights::flush(const SparseVector& phi) {
-  Listener l = listener();
-  for (std::size_t k = 0; k < phi.size(); ++k) e_.flush(phi.index(k), l);
-}
-
 inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) const {
   Listener l = listener();
   const Index* idx = phi.indices();
@@ -155,28 +149,6 @@ inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) co
     default:
       for (std::size_t k = 0; k < n; ++k) e_.flush_row(idx[k] * actions, actions, l);
   }
-}
-
-inline void TracedWeights::add_scaled(const SparseVector& phi, Index stride, Index offset, Real c) {
-  Listener l = listener();
-  if (c == 0 && e_.kind() == TraceKind::accumulating) return;  // e += 0
-  const Index* idx = phi.indices();
-  const Real* val = phi.values();
-  const std::size_t n = phi.size();
-  if (!with_correction_) {
-    for (std::size_t k = 0; k < n; ++k) e_.add(idx[k] * stride + offset, c * val[k], l);
-    return;
-  }
-  double e_dot_w = 0, squares = 0;  // local sums: the loop keeps them in registers
-  for (std::size_t k = 0; k < n; ++k) {
-    const Index i = idx[k] * stride + offset;
-    const StoredChange change = e_.add(i, c * val[k], l);  // flushes i first: w_i is exact
-    const double before = change.before, after = change.after;
-    e_dot_w += (after - before) * w_[i];
-    squares += after * after - before * before;
-  }
-  e_dot_w_ += e_dot_w;
-  stored_squares_ += squares;
 }
 
 inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c,
@@ -233,11 +205,6 @@ inline void TracedWeights::add_w_scaled(const SparseVector& phi, Index stride, I
     e_dot_w += static_cast<double>(e_.stored_at(i)) * amount;
   }
   e_dot_w_ += e_dot_w;
-}
-
-inline void TracedWeights::add_w(Index i, Real amount) noexcept {
-  w_[i] += amount;
-  e_dot_w_ += static_cast<double>(e_.stored_at(i)) * amount;
 }
 
 }  // namespace horde
