@@ -9,10 +9,16 @@
 //       tilings + bias = 457 active), 8 timescales γ = 1 − 1/h, h = 2 … 100, λ = 0.7.
 //   W3: a Horde of 1 Greedy-GQ(λ) role demon (12 actions) + 300 GTD(λ) predictions, 25
 //       cumulants about each of the 12 roles' target policies ("always role k": ρ_k = [A = k]/π_b(A|S)).
-// Counters: demon_updates (per second), trace (stored entries), resident_MB (weights backed
-// by pages; the whole process for the references), bytes_per_step (distinct weight bytes
-// read plus written per step, measured over 256 untimed steps after the timed ones).
+// Counters: demon_updates (per second); resident_MB: what the process's resident set grew by
+// from just before the learners were built to the end of the run (/proc/self/statm, after
+// malloc_trim, so memory freed by earlier benchmarks is not counted); weights_MB (banks):
+// weight pages actually backed by memory (mincore); bytes_per_step (banks): distinct weight
+// bytes read plus written per step, a model counted over 256 untimed steps after the timed
+// ones; bytes_per_second: bytes_per_step times steps per second, to set against
+// bench/memory_bandwidth_bench.cpp; trace: stored trace entries at the end.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -47,20 +53,25 @@ std::size_t warm_up_steps(const bench::FeatureStream& fs) { return fs.size(); }
 
 // ---- shared helpers ----
 
-// Resident set size of this process (VmRSS), in bytes.
+// Resident set size of this process, in bytes (the second field of /proc/self/statm, in pages).
 double process_resident_bytes() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      status >> kb;
-      return kb * 1024;
-    }
-    status.ignore(1 << 12, '\n');
-  }
-  return 0;
+  std::ifstream statm("/proc/self/statm");
+  double size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
+
+// How much the resident set grows from construction on: built before the learners (and after
+// the feature streams), read at the end of the run. malloc_trim first returns the heap
+// memory that earlier benchmarks freed, so that the new learners cannot hide in it.
+class ResidentGrowth {
+ public:
+  ResidentGrowth() : before_((malloc_trim(0), process_resident_bytes())) {}
+  double bytes() const { return process_resident_bytes() - before_; }
+
+ private:
+  double before_;
+};
 
 const bench::FeatureStream& w1_features() {  // 18 variables × 16 tilings + bias into 10^6 + 1
   static const bench::FeatureStream stream(bench::FeatureStreamSpec{});
@@ -139,11 +150,17 @@ double bank_step_bytes(const PredictionBank& bank, const SparseVector& phi, cons
   return row_visits * static_cast<double>(bank.demons()) * sizeof(Real);
 }
 
-void report(benchmark::State& state, std::size_t demons, double resident, double bytes_per_step, std::size_t trace) {
+// The counters of one run (bytes_per_step 0: not modelled; bank null: a reference run).
+void report(benchmark::State& state, std::size_t demons, const ResidentGrowth& growth, double bytes_per_step,
+            std::size_t trace, const PredictionBank* bank = nullptr) {
   state.counters["demon_updates"] =
       benchmark::Counter(static_cast<double>(demons), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["resident_MB"] = resident / 1e6;
-  if (bytes_per_step > 0) state.counters["bytes_per_step"] = bytes_per_step;
+  state.counters["resident_MB"] = growth.bytes() / 1e6;
+  if (bank) state.counters["weights_MB"] = static_cast<double>(bank->resident_bytes()) / 1e6;
+  if (bytes_per_step > 0) {
+    state.counters["bytes_per_step"] = bytes_per_step;
+    state.counters["bytes_per_second"] = benchmark::Counter(bytes_per_step, benchmark::Counter::kIsIterationInvariantRate);
+  }
   state.counters["trace"] = static_cast<double>(trace);
 }
 
@@ -190,7 +207,8 @@ Workload w2(std::size_t n) {
 
 TraceParams paper_trace() { return TraceParams{2000, Real(1e-8), TraceKind::accumulating}; }
 
-void run_bank(benchmark::State& state, const Workload& w, BankUpdate update) {
+void run_bank(benchmark::State& state, const Workload& w, BankUpdate update,
+              std::size_t block_bytes = PredictionBankParams{}.block_bytes) {
   const std::size_t threads = static_cast<std::size_t>(state.range(1));
   const bench::FeatureStream& fs = *w.features;
   PredictionBankParams p;
@@ -202,6 +220,8 @@ void run_bank(benchmark::State& state, const Workload& w, BankUpdate update) {
   p.alpha_w.assign(D, w.alpha_w);
   p.trace = paper_trace();
   p.update = update;
+  p.block_bytes = block_bytes;
+  const ResidentGrowth growth;
   PredictionBank bank(p);
   ThreadPool pool(threads);
   std::vector<Real> r(D), z(D, 0);
@@ -226,7 +246,7 @@ void run_bank(benchmark::State& state, const Workload& w, BankUpdate update) {
     one_step();
     bytes += bank_step_bytes(bank, fs.phi(t - 1), fs.phi(t), rows);
   }
-  report(state, D, static_cast<double>(bank.resident_bytes()), bytes / kCountedSteps, bank.trace().size());
+  report(state, D, growth, bytes / kCountedSteps, bank.trace().size(), &bank);
 }
 
 // One reference learner per demon, each with its own weights and trace, looped over.
@@ -235,6 +255,7 @@ void run_reference(benchmark::State& state, const Workload& w, Params params) {
   const std::size_t threads = static_cast<std::size_t>(state.range(1));
   const bench::FeatureStream& fs = *w.features;
   const std::size_t D = std::accumulate(w.column_sizes.begin(), w.column_sizes.end(), std::size_t{0});
+  const ResidentGrowth growth;
   std::vector<std::unique_ptr<Learner>> learners;
   for (std::size_t d = 0; d < D; ++d) learners.push_back(std::make_unique<Learner>(params));
   std::vector<std::size_t> column(D);
@@ -258,10 +279,13 @@ void run_reference(benchmark::State& state, const Workload& w, Params params) {
   };
   for (std::size_t warm = 0; warm < warm_up_steps(fs); ++warm) one_step();
   for (auto _ : state) one_step();
-  report(state, D, process_resident_bytes(), 0, learners[0]->trace().size());
+  report(state, D, growth, 0, learners[0]->trace().size());
 }
 
 void BM_W1_Bank(benchmark::State& state) { run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy); }
+void BM_W1_BankUnblocked(benchmark::State& state) {  // lazy, without cache blocks
+  run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy, 0);
+}
 void BM_W1_BankEager(benchmark::State& state) {
   run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::eager);
 }
@@ -270,6 +294,9 @@ void BM_W1_Reference(benchmark::State& state) {
   run_reference<GTDLambda>(state, w, GTDLambdaParams{w.features->memory(), w.alpha, w.alpha_w, paper_trace()});
 }
 void BM_W2_Bank(benchmark::State& state) { run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy); }
+void BM_W2_BankUnblocked(benchmark::State& state) {
+  run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy, 0);
+}
 void BM_W2_BankEager(benchmark::State& state) {
   run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::eager);
 }
@@ -317,6 +344,7 @@ void BM_W3_Bank(benchmark::State& state) {
   const std::size_t threads = static_cast<std::size_t>(state.range(0));
   const bench::FeatureStream& fs = w1_features();
   const bench::FeatureStream& ps = w3_features();
+  const ResidentGrowth growth;
   GreedyGQ control(role_demon_params());
   PredictionBankParams p;
   p.kind = PredictionKind::gtd;
@@ -358,13 +386,14 @@ void BM_W3_Bank(benchmark::State& state) {
     one_step();
     bytes += bank_step_bytes(bank, fs.phi(t - 1), fs.phi(t), rows);
   }
-  report(state, D + 1, static_cast<double>(bank.resident_bytes()), bytes / kCountedSteps, bank.trace().size());
+  report(state, D + 1, growth, bytes / kCountedSteps, bank.trace().size(), &bank);
 }
 
 void BM_W3_Reference(benchmark::State& state) {
   const std::size_t threads = static_cast<std::size_t>(state.range(0));
   const bench::FeatureStream& fs = w1_features();
   const bench::FeatureStream& ps = w3_features();
+  const ResidentGrowth growth;
   GreedyGQ control(role_demon_params());
   const std::size_t D = kRoles * kPerRole;
   std::vector<std::unique_ptr<GTDLambda>> demons;
@@ -392,7 +421,7 @@ void BM_W3_Reference(benchmark::State& state) {
   };
   for (std::size_t warm = 0; warm < warm_up_steps(fs); ++warm) one_step();
   for (auto _ : state) one_step();
-  report(state, D + 1, process_resident_bytes(), 0, control.trace().size());
+  report(state, D + 1, growth, 0, control.trace().size());
 }
 
 // W3 through the runtime: HordeBlueprint -> HordeModel -> Horde::step on a synthetic
@@ -477,22 +506,24 @@ HordeBlueprint role_blueprint() {
 
 void BM_W3_Horde(benchmark::State& state) {
   const std::size_t threads = static_cast<std::size_t>(state.range(0));
+  const ResidentGrowth growth;
   WalkEnvironment env;
   const HordeModel model(role_blueprint(), env.signals(), env.num_actions());
   Horde horde(model, env, 42, threads);
   horde.start();
   for (std::size_t warm = 0; warm < warm_up_steps(w1_features()); ++warm) horde.step();
   for (auto _ : state) horde.step();
-  report(state, model.demons().size(), static_cast<double>(horde.bank(0).resident_bytes()), 0,
-         horde.bank(0).trace().size());
+  report(state, model.demons().size(), growth, 0, horde.bank(0).trace().size(), &horde.bank(0));
   state.counters["banks"] = static_cast<double>(model.banks().size());
 }
 
 // Args: {demons, threads}.
 BENCHMARK(BM_W1_Bank)->ArgsProduct({{100, 1000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_W1_BankUnblocked)->ArgsProduct({{1000, 8000}, {1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W1_BankEager)->ArgsProduct({{100, 1000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W1_Reference)->ArgsProduct({{100, 1000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_Bank)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_W2_BankUnblocked)->ArgsProduct({{2000, 8000}, {1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_BankEager)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_Reference)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 // Args: {threads}.

@@ -1,6 +1,9 @@
 // This machine's memory bandwidth, STREAM style (McCalpin's copy and triad kernels, our
 // own code): float arrays far larger than any cache (3 × 512 MB for triad), split into
-// contiguous halves across one or two threads of core/horde/thread_pool.h. The "bytes/s"
+// contiguous halves across one or two threads of core/horde/thread_pool.h. The first
+// argument is the size of each array in KB: 512 MB measures memory; 8 MB (three arrays,
+// beyond the 1 MB L2, within a 32 MB L3) what a bank whose weights stay in L3 can hope for;
+// 256 KB stays in L2 (there a two-thread batch's wake-up, a few µs, is part of the time). The "bytes/s"
 // counter counts what the kernel reads and writes (copy: 8 bytes per element, triad: 12),
 // not the extra read a write-allocate costs, as STREAM does. docs/PERFORMANCE.md compares
 // the demon banks' bytes per step against these numbers.
@@ -27,57 +30,69 @@ Arrays& arrays() {
   return instance;
 }
 
-// Runs body(begin, end) over [0, kElements) split into `threads` contiguous parts.
+// Elements per array for a benchmark whose first argument is the array size in KB.
+std::size_t elements(const benchmark::State& state) {
+  return static_cast<std::size_t>(state.range(0)) * 1024 / sizeof(float);
+}
+
+// Runs body(begin, end) over [0, n) split into `threads` contiguous parts.
 template <class Body>
-void split(ThreadPool& pool, std::size_t threads, Body body) {
-  pool.run(threads, [&](std::size_t part) { body(kElements * part / threads, kElements * (part + 1) / threads); });
+void split(ThreadPool& pool, std::size_t threads, std::size_t n, Body body) {
+  pool.run(threads, [&](std::size_t part) { body(n * part / threads, n * (part + 1) / threads); });
 }
 
 void BM_Copy(benchmark::State& state) {
-  const auto threads = static_cast<std::size_t>(state.range(0));
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  const std::size_t n = elements(state);
   ThreadPool pool(threads);
   Arrays& m = arrays();
   for (auto _ : state) {
-    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+    split(pool, threads, n, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) m.c[i] = m.a[i];
     });
     benchmark::ClobberMemory();
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 2 * sizeof(float)));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n * 2 * sizeof(float)));
 }
 
 void BM_Triad(benchmark::State& state) {
-  const auto threads = static_cast<std::size_t>(state.range(0));
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  const std::size_t n = elements(state);
   ThreadPool pool(threads);
   Arrays& m = arrays();
   const float s = 3.0f;
   for (auto _ : state) {
-    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+    split(pool, threads, n, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) m.a[i] = m.b[i] + s * m.c[i];
     });
     benchmark::ClobberMemory();
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 3 * sizeof(float)));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n * 3 * sizeof(float)));
 }
 
 // Read-modify-write of one array (a[i] += s·b[i] is the banks' inner loop): 12 bytes per element.
 void BM_Update(benchmark::State& state) {
-  const auto threads = static_cast<std::size_t>(state.range(0));
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  const std::size_t n = elements(state);
   ThreadPool pool(threads);
   Arrays& m = arrays();
   const float s = 1e-7f;
   for (auto _ : state) {
-    split(pool, threads, [&](std::size_t lo, std::size_t hi) {
+    split(pool, threads, n, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) m.a[i] += s * m.b[i];
     });
     benchmark::ClobberMemory();
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * kElements * 3 * sizeof(float)));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * n * 3 * sizeof(float)));
 }
 
-BENCHMARK(BM_Copy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK(BM_Triad)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK(BM_Update)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+// Args: {KB per array, threads}: 512 MB (memory), 8 MB (L3), 256 KB (L2).
+void sizes(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{512 << 10, 8 << 10, 256}, {1, 2}})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(1);
+}
+BENCHMARK(BM_Copy)->Apply(sizes);
+BENCHMARK(BM_Triad)->Apply(sizes);
+BENCHMARK(BM_Update)->Apply(sizes);
 
 }  // namespace
 }  // namespace horde

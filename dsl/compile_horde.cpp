@@ -1,10 +1,12 @@
 #include "dsl/compile_horde.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
 #include "answers/answer_functions.h"
 #include "core/horde/builders.h"
+#include "core/horde/horde.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/lua/lua_function.h"
 #include "dsl/lua/lua_signal_function.h"
@@ -101,12 +103,31 @@ class Compiler {
       for (const auto& e : errors.errors()) report_model_error(e);
       return out;
     }
+    if (!check_rupee_memory(out)) {
+      out.model.reset();
+      return out;
+    }
     out.lua = lua_;
     out.derived_signals = names_.size() - first_derived_;
     return out;
   }
 
  private:
+  // RUPEE (run.log.metrics: rupee) keeps two weight-sized vectors per demon: refuse what would not fit.
+  bool check_rupee_memory(const CompiledHorde& out) {
+    const auto& m = out.run.metrics;
+    if (std::find(m.begin(), m.end(), "rupee") == m.end()) return true;
+    const std::size_t bytes = Horde::rupee_bytes(*out.model);
+    if (bytes <= Horde::kRupeeMemoryLimit) return true;
+    const KeyPath path = KeyPath().key("run").key("log").key("metrics");
+    const Spec* node = config_.at(path);
+    diagnostics_.error((node ? node : &config_)->location(), path,
+                       "rupee for " + std::to_string(out.model->demons().size()) + " demons needs " +
+                           std::to_string(bytes >> 20) + " MiB (two vectors of the weight size per demon), more than " +
+                           std::to_string(Horde::kRupeeMemoryLimit >> 20) + " MiB: leave rupee out of run.log.metrics");
+    return false;
+  }
+
   void add_name(const std::string& n) {
     index_.emplace(n, static_cast<Index>(names_.size()));
     names_.push_back(n);
@@ -369,6 +390,7 @@ RunSettings read_run_settings(const Spec& run) {
   s.threads = static_cast<std::size_t>(integer(&run, "threads", s.threads));
   const Spec* log = run.find("log");
   s.log_interval = integer(log, "interval", s.log_interval);
+  s.checkpoint_every = integer(&run, "checkpoint_every", s.checkpoint_every);
   if (const Spec* metrics = log ? log->find("metrics") : nullptr; metrics && metrics->is_list())
     for (const auto& m : metrics->items()) s.metrics.push_back(m.as_string());
   if (const Spec* record = run.find("record")) {

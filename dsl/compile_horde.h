@@ -31,6 +31,7 @@ struct RunSettings {
   std::vector<std::string> metrics;    // prediction, td_error, rupee, ude
   bool record_trajectory = false;      // write experience.hxp
   std::string runs_folder = "runs";    // where run folders go
+  std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
 };
 
 struct CompiledHorde {

@@ -51,7 +51,8 @@ Schema run_schema() {
   Schema log = Schema::record({
       defaulted("interval", Schema::integer().at_least(1), Spec::integer(1000), "steps between two log lines"),
       defaulted("metrics", Schema::list(Schema::string().one_of({"prediction", "td_error", "rupee", "ude"})),
-                strings({"prediction", "td_error", "rupee", "ude"}), "per-demon metrics to log"),
+                strings({"prediction", "td_error", "ude"}),
+                "per-demon metrics to log (rupee is opt-in: two weight-sized vectors per demon)"),
   });
   Schema record = Schema::record({
       defaulted("folder", Schema::string(), Spec::string("runs"), "folder that holds the run folders"),
@@ -64,6 +65,8 @@ Schema run_schema() {
       defaulted("threads", Schema::integer().at_least(1), Spec::integer(1), "learning threads (results do not depend on it)"),
       defaulted("log", log, Spec::map(), "logging"),
       defaulted("record", record, Spec::map(), "what the run folder keeps"),
+      defaulted("checkpoint_every", Schema::integer().at_least(0), Spec::integer(0),
+                "steps between two checkpoints that `horde run --resume` continues from (0: none)"),
   });
   return run.then([](Spec& value, const KeyPath& path, ValidationContext& context) {
     if (value.find("steps")->as_int() == 0 && value.find("episodes")->as_int() == 0) {

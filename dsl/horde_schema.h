@@ -4,7 +4,8 @@
 //   features:    {NAME: {type: tile_coder | ..., ...}}      feature maps φ
 //   policies:    {NAME: {type: ..., ...} | Lua function}    policies π, π_b
 //   demons:      [ {name, learner, question, answer}, ... ] unique names
-//   run:         {steps, episodes, seed, threads, log: {interval, metrics}, record: {folder, trajectory}}
+//   run:         {steps, episodes, seed, threads, log: {interval, metrics}, record: {folder, trajectory},
+//                checkpoint_every}
 // A demon: learner {type, step sizes and trace parameters of that type},
 // question {target π, gamma γ, r, z}, answer {behaviour π_b, interest I, features φ, lambda λ}.
 // Defaults make the resolved config complete; see docs in horde_schema.cpp for each key.

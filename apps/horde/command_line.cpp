@@ -31,8 +31,10 @@ std::string usage() {
   return "usage: horde COMMAND [ARGS] [key=value ...] [options]\n"
          "\n"
          "commands:\n"
-         "  run CONFIG [overrides] [--out DIR] [--threads N] [--resume DIR] [--quiet]\n"
+         "  run CONFIG [overrides] [--out DIR] [--threads N] [--quiet]\n"
          "                         learn every demon of CONFIG; results in runs/<config>/<time>/ (or --out)\n"
+         "  run --resume DIR [--threads N] [--quiet]\n"
+         "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"
          "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
          "  print-config CONFIG [overrides] [--provenance]\n"
          "                         the resolved config as canonical YAML (with the origin of every value)\n"
@@ -80,8 +82,17 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.positional.push_back(arg);
     }
   }
+  if (!c.resume.empty()) {
+    if (c.command != "run") throw UsageError("--resume goes with run");
+    if (!c.positional.empty())
+      throw UsageError("run --resume DIR: expected no CONFIG (the run continues with the config recorded in DIR), got '" +
+                       c.positional[0] + "'");
+    if (!c.overrides.empty())
+      throw UsageError("run --resume DIR: overrides are not allowed (the run continues with the config recorded in DIR), got '" +
+                       c.overrides[0] + "'");
+  }
   const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";
-  if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty() && c.positional.empty()))
+  if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty()))
     throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));
   if (c.command == "diff" && c.positional.size() != 2)
     throw UsageError("diff: expected two CONFIG files, got " + std::to_string(c.positional.size()));

@@ -1,9 +1,11 @@
 // horde run: load, compile, learn, and keep a record of the run.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -16,6 +18,7 @@
 #include "apps/horde/soccer_run.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
+#include "core/horde/state_archive.h"
 #include "core/rng.h"
 #include "dsl/canonical_yaml.h"
 
@@ -97,6 +100,24 @@ struct Totals {
   std::vector<std::uint64_t> episode_lengths;
 };
 
+// What one run (fresh or resumed) works with while it learns.
+struct Session {
+  RunRecord record;
+  LoadedHorde loaded;
+  RunSettings run;
+  std::uint64_t config_hash = 0;  // of the resolved config.yaml: checkpoints carry it
+  std::unique_ptr<Horde> horde;
+  std::unique_ptr<ExperienceWriter> experience;
+  std::unique_ptr<MetricsWriter> metrics;
+  Totals totals;
+  std::int64_t checkpoint_step = -1;  // step of the last checkpoint written or resumed from
+  bool resumed = false;
+};
+
+bool wants_rupee(const RunSettings& run) {
+  return std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end();
+}
+
 void write_metrics(MetricsWriter& metrics, const Horde& horde, const std::vector<std::string>& wanted) {
   const auto& demons = horde.model().demons();
   for (std::size_t d = 0; d < demons.size(); ++d) {
@@ -105,6 +126,7 @@ void write_metrics(MetricsWriter& metrics, const Horde& horde, const std::vector
       if (m == "prediction") metrics.row(horde.steps(), demons[d].decl.name, "prediction", r.prediction);
       else if (m == "td_error") metrics.row(horde.steps(), demons[d].decl.name, "td_error", r.delta);
       else if (m == "ude") metrics.row(horde.steps(), demons[d].decl.name, "ude", r.ude);
+      else if (m == "rupee") metrics.row(horde.steps(), demons[d].decl.name, "rupee", r.rupee);
     }
   }
 }
@@ -138,18 +160,204 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
         .field("prediction", static_cast<double>(r.prediction))
         .field("td_error", static_cast<double>(r.delta))
         .field("mean_abs_td_error", t.steps ? t.abs_delta_sum[d] / static_cast<double>(t.steps) : 0.0)
-        .field("ude", static_cast<double>(r.ude))
-        .end_object();
+        .field("ude", static_cast<double>(r.ude));
+    if (horde.monitors_rupee()) json.field("rupee", static_cast<double>(r.rupee));
+    json.end_object();
   }
   json.end_array().end_object();
   record.write_text("summary.json", text.str());
 }
 
+
+// The run's own part of a checkpoint, after the Horde's: totals and where the files stood.
+template <class Archive, class T, class U>
+void run_fields(Archive& a, T& totals, U& metrics_bytes, U& experience_bytes, U& experience_records) {
+  a.section("run");
+  a.io(totals.steps);
+  a.io(totals.episodes);
+  a.io(totals.seconds);
+  a.io(totals.abs_delta_sum);
+  a.io(totals.episode_lengths);
+  a.io(metrics_bytes);
+  a.io(experience_bytes);
+  a.io(experience_records);
+}
+
+// checkpoint/state.bin: the whole Horde, then the run's totals and file offsets. Replaced
+// atomically, so the previous checkpoint survives a crash while this one is written.
+void write_checkpoint(Session& s, double seconds) {
+  std::filesystem::create_directories(s.record.checkpoint_file().parent_path());
+  Totals totals = s.totals;
+  totals.steps = s.horde->steps();
+  totals.episodes = s.horde->episodes();
+  totals.seconds = seconds;
+  std::uint64_t metrics_bytes = s.metrics->bytes();
+  std::uint64_t experience_bytes = s.experience ? s.experience->bytes() : 0;
+  std::uint64_t experience_records = s.experience ? s.experience->records() : 0;
+  StateWriter out(s.record.checkpoint_file(), s.config_hash);
+  s.horde->save(out);
+  run_fields(out, totals, metrics_bytes, experience_bytes, experience_records);
+  out.commit();
+  s.checkpoint_step = static_cast<std::int64_t>(totals.steps);
+  s.record.set_status("running", "", totals.steps, s.checkpoint_step);
+}
+
+// The step loop, shared by fresh and resumed runs; writes summary.json and status.json.
+int learn(Session& s, const CommandLine& c) {
+  Horde& horde = *s.horde;
+  const RunSettings& run = s.run;
+  Totals& totals = s.totals;
+  Progress progress(run.steps, !c.quiet);
+  InterruptGuard guard;
+  std::string status = "done", reason;
+  const double seconds_before = totals.seconds;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  try {
+    if (!s.resumed) {
+      horde.start();
+      if (s.experience) s.experience->record(horde);
+    }
+    while ((run.steps == 0 || horde.steps() < run.steps) && (run.episodes == 0 || horde.episodes() < run.episodes)) {
+      if (interrupted) {
+        status = "failed";
+        reason = "interrupted (SIGINT/SIGTERM) at step " + std::to_string(horde.steps());
+        if (run.checkpoint_every > 0) {
+          if (static_cast<std::int64_t>(horde.steps()) != s.checkpoint_step) write_checkpoint(s, elapsed());
+          reason += "; resume with: horde run --resume " + s.record.folder().string();
+        }
+        break;
+      }
+      const std::uint64_t before = horde.episode_steps();
+      horde.step();
+      if (s.experience) s.experience->record(horde);
+      if (horde.episode_ended()) totals.episode_lengths.push_back(before + 1);
+      for (std::size_t d = 0; d < totals.abs_delta_sum.size(); ++d)
+        totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
+      if (horde.steps() % run.log_interval == 0) write_metrics(*s.metrics, horde, run.metrics);
+      if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, elapsed());
+      progress.update(horde.steps(), horde.episodes());
+    }
+  } catch (const EndOfExperience&) {
+    // a replay ran out of recorded steps: the run is complete
+  } catch (const std::exception& e) {
+    status = "failed";
+    reason = e.what();
+  }
+  totals.steps = horde.steps();
+  totals.episodes = horde.episodes();
+  totals.seconds = elapsed();
+  progress.finish(totals.steps, totals.episodes);
+  if (horde.steps() % run.log_interval != 0 && horde.steps() > 0) write_metrics(*s.metrics, horde, run.metrics);
+  s.metrics->flush();
+  if (s.experience) s.experience->flush();
+  write_summary(s.record, horde, totals, status);
+  s.record.set_status(status, reason, totals.steps, s.checkpoint_step);
+  std::cout << "run " << status << ": " << totals.steps << " steps, " << totals.episodes << " episodes, "
+            << horde.model().demons().size() << " demons in " << totals.seconds << " s\n";
+  if (!totals.episode_lengths.empty()) {
+    const std::size_t n = totals.episode_lengths.size(), tail = std::max<std::size_t>(1, n / 10);
+    double last = 0;
+    for (std::size_t k = n - tail; k < n; ++k) last += static_cast<double>(totals.episode_lengths[k]);
+    std::cout << "mean steps per episode, last " << tail << " episodes: " << last / static_cast<double>(tail) << "\n";
+  }
+  if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
+  std::cout << "results: " << s.record.folder().string() << "\n";
+  return status == "done" ? 0 : 1;
+}
+
+// Fails before the first step when checkpoints are asked for and the environment cannot give them.
+void require_checkpointable(const RunSettings& run, const Environment& env) {
+  if (run.checkpoint_every > 0 && !env.checkpointable())
+    throw UsageError("run.checkpoint_every = " + std::to_string(run.checkpoint_every) + ": the environment '" +
+                     env.name() + "' cannot be checkpointed; set run.checkpoint_every=0");
+}
+
+// A string field of a JSON object written by JsonWriter ("" when absent).
+std::string json_string(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": \"");
+  if (at == std::string::npos) return "";
+  std::string out;
+  for (std::size_t k = at + key.size() + 5; k < json.size() && json[k] != '"'; ++k) {
+    if (json[k] == '\\' && k + 1 < json.size()) ++k;
+    out += json[k];
+  }
+  return out;
+}
+
+// The config a resumed run continues with: the folder's config.yaml itself when it loads on
+// its own, else (Lua functions cannot be printed back) the recorded config and overrides,
+// which must still resolve to exactly config.yaml, with every file unchanged since the run
+// began (the copies in the folder are the reference).
+LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yaml) {
+  LoadedHorde loaded = load_horde(record.path("config.yaml").string(), {}, true);
+  if (!loaded.ok()) {
+    const std::string meta = record.read_text("meta.json");
+    const std::string original = json_string(meta, "config");
+    std::vector<std::string> overrides;
+    std::istringstream lines(record.read_text("overrides.txt"));
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) overrides.push_back(line);
+    if (original.empty()) throw std::runtime_error(record.path("meta.json").string() + ": no \"config\" recorded");
+    loaded = load_horde(original, overrides, true);
+    if (!loaded.ok()) {
+      std::cerr << loaded.config.diagnostics.report();
+      throw std::runtime_error(original + ": the recorded config no longer loads; cannot resume");
+    }
+    for (const auto& f : loaded.config.files) {
+      const std::filesystem::path p(f);
+      const std::string copy = (p.extension() == ".lua" ? "lua/" : "config/") + p.filename().string();
+      std::ifstream in(f, std::ios::binary);
+      const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (now != record.read_text(copy))
+        throw std::runtime_error(f + ": changed since the run began (it differs from " + record.path(copy).string() +
+                                 "); cannot resume");
+    }
+  }
+  if (print_yaml(loaded.config.spec) != yaml)
+    throw std::runtime_error(record.path("config.yaml").string() +
+                             ": the recorded config no longer resolves to it (was a registry or default changed?); "
+                             "cannot resume");
+  return loaded;
+}
+
+int resume_run(const CommandLine& c) {
+  Session s{RunRecord::reopen(c.resume), {}, {}, 0, {}, {}, {}, {}, -1, true};
+  const std::string yaml = s.record.read_text("config.yaml");
+  if (yaml.empty()) throw std::runtime_error(s.record.path("config.yaml").string() + ": missing; cannot resume");
+  s.config_hash = hash_name(yaml);
+  s.loaded = load_recorded_config(s.record, yaml);
+  s.run = s.loaded.compiled.run;
+  if (c.threads) s.run.threads = *c.threads;
+  Environment& env = *s.loaded.compiled.environment;
+  require_checkpointable(s.run, env);
+  // Everything is read and checked before the folder is touched: a bad checkpoint leaves it as it was.
+  StateReader in(s.record.checkpoint_file(), s.config_hash);
+  s.horde = std::make_unique<Horde>(*s.loaded.compiled.model, env, s.run.seed, s.run.threads);
+  if (auto* source = dynamic_cast<ActionSource*>(&env)) s.horde->set_action_source(source);
+  if (wants_rupee(s.run)) s.horde->monitor_rupee();
+  s.horde->load(in);
+  std::uint64_t metrics_bytes = 0, experience_bytes = 0, experience_records = 0;
+  run_fields(in, s.totals, metrics_bytes, experience_bytes, experience_records);
+  in.finish();
+  if (s.totals.abs_delta_sum.size() != s.horde->model().demons().size()) in.fail("the run totals do not match the demons");
+  s.checkpoint_step = static_cast<std::int64_t>(s.horde->steps());
+  s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), metrics_bytes);
+  if (s.run.record_trajectory)
+    s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
+                                                      experience_bytes, experience_records);
+  s.record.set_status("running", "resumed at step " + std::to_string(s.horde->steps()), s.horde->steps(),
+                      s.checkpoint_step);
+  if (!c.quiet) std::cerr << "resuming " << s.record.folder().string() << " at step " << s.horde->steps() << "\n";
+  return learn(s, c);
+}
+
 }  // namespace
 
 int run_command(const CommandLine& c) {
-  if (!c.resume.empty())
-    throw UsageError("--resume: this build records no checkpoints yet, so there is nothing to resume from");
+  if (!c.resume.empty()) return resume_run(c);
   const std::string& path = c.positional[0];
   if (is_soccer_match_file(path)) return run_soccer_match(c);
   LoadedHorde loaded = load_horde(path, c.overrides, true);
@@ -167,74 +375,28 @@ int run_command(const CommandLine& c) {
     return 2;
   }
   if (c.threads) run.threads = *c.threads;
+  require_checkpointable(run, *loaded.compiled.environment);
   const std::string yaml = print_yaml(loaded.config.spec);
-  RunRecord record(c.out.empty() ? "" : c.out, config_name(path));
-  record.set_status("running", "", 0);
-  record.write_text("config.yaml", yaml);
+  Session s{RunRecord(c.out.empty() ? "" : c.out, config_name(path)), std::move(loaded), run, hash_name(yaml),
+            {}, {}, {}, {}, -1, false};
+  s.record.set_status("running", "", 0);
+  s.record.write_text("config.yaml", yaml);
   std::string overrides_text;
   for (const auto& o : c.overrides) overrides_text += o + "\n";
-  record.write_text("overrides.txt", overrides_text);
-  copy_files(record, loaded);
-  write_meta(record, c, loaded, yaml, run, run.threads);
+  s.record.write_text("overrides.txt", overrides_text);
+  copy_files(s.record, s.loaded);
+  write_meta(s.record, c, s.loaded, yaml, run, run.threads);
 
-  Environment& env = *loaded.compiled.environment;
-  Horde horde(*loaded.compiled.model, env, run.seed, run.threads);
-  if (auto* source = dynamic_cast<ActionSource*>(&env)) horde.set_action_source(source);
-  std::unique_ptr<ExperienceWriter> experience;
+  Environment& env = *s.loaded.compiled.environment;
+  s.horde = std::make_unique<Horde>(*s.loaded.compiled.model, env, run.seed, run.threads);
+  if (auto* source = dynamic_cast<ActionSource*>(&env)) s.horde->set_action_source(source);
+  if (wants_rupee(s.run)) s.horde->monitor_rupee();
   if (run.record_trajectory)
-    experience = std::make_unique<ExperienceWriter>(record.path("experience.hxp").string(), env.signals(),
-                                                    env.num_actions());
-  MetricsWriter metrics(record.path("metrics.csv"));
-  Totals totals;
-  totals.abs_delta_sum.assign(horde.model().demons().size(), 0);
-  Progress progress(run.steps, !c.quiet);
-  InterruptGuard guard;
-  std::string status = "done", reason;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    horde.start();
-    if (experience) experience->record(horde);
-    while ((run.steps == 0 || horde.steps() < run.steps) && (run.episodes == 0 || horde.episodes() < run.episodes)) {
-      if (interrupted) {
-        status = "failed";
-        reason = "interrupted (SIGINT/SIGTERM) at step " + std::to_string(horde.steps());
-        break;
-      }
-      const std::uint64_t before = horde.episode_steps();
-      horde.step();
-      if (experience) experience->record(horde);
-      if (horde.episode_ended()) totals.episode_lengths.push_back(before + 1);
-      for (std::size_t d = 0; d < totals.abs_delta_sum.size(); ++d)
-        totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
-      if (horde.steps() % run.log_interval == 0) write_metrics(metrics, horde, run.metrics);
-      progress.update(horde.steps(), horde.episodes());
-    }
-  } catch (const EndOfExperience&) {
-    // a replay ran out of recorded steps: the run is complete
-  } catch (const std::exception& e) {
-    status = "failed";
-    reason = e.what();
-  }
-  totals.steps = horde.steps();
-  totals.episodes = horde.episodes();
-  totals.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  progress.finish(totals.steps, totals.episodes);
-  if (horde.steps() % run.log_interval != 0 && horde.steps() > 0) write_metrics(metrics, horde, run.metrics);
-  metrics.flush();
-  if (experience) experience->flush();
-  write_summary(record, horde, totals, status);
-  record.set_status(status, reason, totals.steps);
-  std::cout << "run " << status << ": " << totals.steps << " steps, " << totals.episodes << " episodes, "
-            << horde.model().demons().size() << " demons in " << totals.seconds << " s\n";
-  if (!totals.episode_lengths.empty()) {
-    const std::size_t n = totals.episode_lengths.size(), tail = std::max<std::size_t>(1, n / 10);
-    double last = 0;
-    for (std::size_t k = n - tail; k < n; ++k) last += static_cast<double>(totals.episode_lengths[k]);
-    std::cout << "mean steps per episode, last " << tail << " episodes: " << last / static_cast<double>(tail) << "\n";
-  }
-  if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
-  std::cout << "results: " << record.folder().string() << "\n";
-  return status == "done" ? 0 : 1;
+    s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
+                                                      env.num_actions());
+  s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"));
+  s.totals.abs_delta_sum.assign(s.horde->model().demons().size(), 0);
+  return learn(s, c);
 }
 
 }  // namespace horde

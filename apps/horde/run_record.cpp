@@ -40,7 +40,17 @@ RunRecord::RunRecord(const std::string& out, const std::string& config_name) {
 
 RunRecord RunRecord::reopen(const std::string& folder) {
   if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such run folder to resume");
-  return RunRecord(fs::path(folder));
+  RunRecord record{fs::path(folder)};
+  if (record.status() == "done") throw std::runtime_error(folder + ": the run is done; there is nothing to resume");
+  if (!fs::exists(record.checkpoint_file()))
+    throw std::runtime_error(folder + ": no checkpoint to resume from (" + record.checkpoint_file().string() +
+                             " is missing: the run needs run.checkpoint_every > 0)");
+  return record;
+}
+
+std::string RunRecord::read_text(const std::string& name) const {
+  std::ifstream in(path(name), std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 void RunRecord::write_text(const std::string& name, const std::string& text) const {
@@ -62,10 +72,13 @@ void RunRecord::copy_in(const std::string& source, const std::string& name) cons
   if (ec) throw std::runtime_error(source + ": cannot copy into the run folder: " + ec.message());
 }
 
-void RunRecord::set_status(const std::string& status, const std::string& reason, std::uint64_t steps) const {
+void RunRecord::set_status(const std::string& status, const std::string& reason, std::uint64_t steps,
+                           std::int64_t checkpoint_step) const {
   std::ostringstream text;
   JsonWriter json(text);
-  json.begin_object().field("status", status).field("reason", reason).field("steps", steps).end_object();
+  json.begin_object().field("status", status).field("reason", reason).field("steps", steps);
+  if (checkpoint_step >= 0) json.field("checkpoint_step", static_cast<std::uint64_t>(checkpoint_step));
+  json.end_object();
   write_text("status.json", text.str());
 }
 
@@ -82,6 +95,25 @@ MetricsWriter::MetricsWriter(const fs::path& file, bool append)
     : out_(file, append ? std::ios::app : std::ios::trunc), file_(file) {
   if (!out_) throw std::runtime_error(file.string() + ": cannot write metrics");
   if (!append) out_ << "step,demon,metric,value\n";
+}
+
+MetricsWriter::MetricsWriter(const fs::path& file, std::uint64_t bytes) : file_(file) {
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(file, ec);
+  if (ec || size < bytes)
+    throw std::runtime_error(file.string() + ": cannot resume the metrics: the file " +
+                             (ec ? "is missing" : "has " + std::to_string(size) + " bytes") + ", the checkpoint expects " +
+                             std::to_string(bytes));
+  fs::resize_file(file, bytes, ec);
+  if (ec) throw std::runtime_error(file.string() + ": cannot cut the metrics back to byte " + std::to_string(bytes));
+  out_.open(file, std::ios::app);
+  if (!out_) throw std::runtime_error(file.string() + ": cannot write metrics");
+}
+
+std::uint64_t MetricsWriter::bytes() {
+  out_.flush();
+  if (!out_) throw std::runtime_error(file_.string() + ": cannot write metrics (disk full?)");
+  return fs::file_size(file_);
 }
 
 void MetricsWriter::row(std::uint64_t step, const std::string& demon, const char* metric, double value) {

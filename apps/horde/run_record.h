@@ -17,16 +17,21 @@ class RunRecord {
   // Creates the folder; std::runtime_error with the path and the reason when it cannot.
   // `out` empty: runs/<config_name>/<UTC timestamp> below the current directory.
   RunRecord(const std::string& out, const std::string& config_name);
-  // Reopens an existing run folder for --resume (its status must not be "done").
+  // Reopens an existing run folder for --resume: std::runtime_error when it is missing, its
+  // status is "done", or it holds no checkpoint (checkpoint_file()).
   static RunRecord reopen(const std::string& folder);
 
   const std::filesystem::path& folder() const noexcept { return folder_; }
   std::filesystem::path path(const std::string& name) const { return folder_ / name; }
+  std::filesystem::path checkpoint_file() const { return folder_ / "checkpoint" / "state.bin"; }  // the last checkpoint
+  std::string read_text(const std::string& name) const;  // a whole file of the folder ("" when missing)
 
   void write_text(const std::string& name, const std::string& text) const;  // whole file, atomically
   void copy_in(const std::string& source, const std::string& name) const;   // a copy of a file used
-  // status.json: {"status": running|done|failed, "reason": ..., "steps": n}; atomically replaced.
-  void set_status(const std::string& status, const std::string& reason, std::uint64_t steps) const;
+  // status.json: {"status": running|done|failed, "reason": ..., "steps": n[, "checkpoint_step": c]};
+  // atomically replaced. checkpoint_step: the step of the last checkpoint (-1: none, not written).
+  void set_status(const std::string& status, const std::string& reason, std::uint64_t steps,
+                  std::int64_t checkpoint_step = -1) const;
   std::string status() const;  // the recorded status ("" when there is none)
 
  private:
@@ -38,8 +43,12 @@ class RunRecord {
 class MetricsWriter {
  public:
   explicit MetricsWriter(const std::filesystem::path& file, bool append = false);  // writes the header when new
+  // Reopens `file` for a resumed run, cut back to its first `bytes` (a checkpoint's offset):
+  // rows written after the checkpoint are dropped, so none is duplicated or lost.
+  MetricsWriter(const std::filesystem::path& file, std::uint64_t bytes);
   void row(std::uint64_t step, const std::string& demon, const char* metric, double value);
   void flush() { out_.flush(); }
+  std::uint64_t bytes();  // the file's size with every row so far written (flushes)
 
  private:
   std::ofstream out_;

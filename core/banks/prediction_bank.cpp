@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "core/banks/row_kernels.h"
@@ -15,8 +16,10 @@ namespace {
 // Floats between the starts of two weight rows: D rounded up to a cache line (64 bytes, so
 // that rows start aligned for the vector loops), and up to whole pages when that costs less
 // than 1/16 more (1000 demons: 4096 bytes instead of 4000, so a row is one page, not two).
+constexpr std::size_t kLine = 64 / sizeof(Real);  // floats per cache line
+
 std::size_t row_stride(std::size_t demons) {
-  constexpr std::size_t kLine = 64 / sizeof(Real), kPage = 4096 / sizeof(Real);
+  constexpr std::size_t kPage = 4096 / sizeof(Real);
   const std::size_t lined = (demons + kLine - 1) / kLine * kLine;
   const std::size_t paged = (demons + kPage - 1) / kPage * kPage;
   return lined >= kPage / 2 && (paged - lined) * 16 < paged ? paged : lined;
@@ -104,6 +107,14 @@ Real PredictionBank::true_weight(const ZeroedArray<Real>& m, const std::vector<R
 
 Real PredictionBank::weight(std::size_t i, std::size_t d) const noexcept {
   return lazy() ? true_weight(v_, pending_v_, i, d) : v_[i * stride_ + d];
+}
+
+void PredictionBank::set_weight(std::size_t i, std::size_t d, Real value) {
+  if (i >= memory_ || d >= demons_) throw std::out_of_range("PredictionBank::set_weight: row or demon out of range");
+  // Without a trace entry no update is pending on row i, so v̂[i, d] is the true weight.
+  if (trace_.position(static_cast<Index>(i)) >= 0)
+    throw std::logic_error("PredictionBank::set_weight: feature " + std::to_string(i) + " is in the trace");
+  v_[i * stride_ + d] = value;
 }
 
 Real PredictionBank::correction_weight(std::size_t i, std::size_t d) const noexcept {
@@ -201,11 +212,33 @@ void PredictionBank::update_demons(std::size_t d0, std::size_t d1, const SparseV
                                    const SparseVector& phi_next, const ColumnStep* steps, const Real* reward,
                                    const Real* z) {
   if (d0 >= d1) return;
-  if (lazy()) {
-    lazy_demons(d0, d1, phi, phi_next, steps, reward, z);
-  } else {
+  if (!lazy()) {
     eager_demons(d0, d1, phi, phi_next, steps, reward, z);
+    return;
   }
+  if (params_.block_bytes == 0) {
+    lazy_demons(d0, d1, phi, phi_next, steps, reward, z);
+    return;
+  }
+  // Demons in cache blocks (see block_demons): a demon's arithmetic does not depend on the
+  // block it is in, so the results are those of one pass over [d0, d1).
+  const std::size_t block = block_demons(phi, phi_next);
+  for (std::size_t b = d0; b < d1;) {
+    const std::size_t e = std::min(d1, (b + block) / kLine * kLine);  // > b: block >= kLine
+    lazy_demons(b, e, phi, phi_next, steps, reward, z);
+    b = e;
+  }
+}
+
+std::size_t PredictionBank::block_demons(const SparseVector& phi, const SparseVector& phi_next) const noexcept {
+  // A lazy step visits some rows more than once (synced, then corrected; read for vᵀφ', then
+  // corrected): a block's slices of the step's rows (the reported ones, φ, φ' and the live
+  // pending sums) are kept within block_bytes so that the later visits find them in L2. (An
+  // eager step is not blocked: its pass over the whole trace would repeat per block.)
+  const std::size_t rows = trace_.changes().size() + live_slots_.size() + phi.size() + phi_next.size();
+  const std::size_t per_demon = rows * sizeof(Real) * (gtd() ? 2 : 1);
+  const std::size_t fit = params_.block_bytes / std::max<std::size_t>(per_demon, 1) / kLine * kLine;
+  return std::max(fit, kMinBlock);
 }
 
 void PredictionBank::eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi,

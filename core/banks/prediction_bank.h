@@ -38,6 +38,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 enum class PredictionKind {
   td,       // on-policy TD(λ): e = γλe + Iφ (ρ taken as given: 1 for on-policy columns)
   gtd,      // GTD(λ): e = ρ(Iφ + γλe) with the gradient correction through w
@@ -58,6 +61,10 @@ struct PredictionBankParams {
   std::vector<Real> alpha_w;                  // per demon: step size of w (>= 0; gtd only, may be empty otherwise)
   TraceParams trace;                          // cap, threshold and kind of every column's trace
   BankUpdate update = BankUpdate::lazy;       // update scheme
+  // Cache blocking (lazy): demons are updated in blocks whose slices of one step's rows fit in this
+  // many bytes (half the 1 MB L2 of the machine in docs/PERFORMANCE.md; 0: one block); results
+  // do not depend on it.
+  std::size_t block_bytes = std::size_t{512} << 10;
 };
 
 // The per-step scalars of one trace column (shared by all its demons).
@@ -97,13 +104,23 @@ class PredictionBank {
   Real predict(const SparseVector& phi, std::size_t d) const noexcept;  // v_dᵀφ for one demon
   Real weight(std::size_t i, std::size_t d) const noexcept;             // v_d[i]
   Real correction_weight(std::size_t i, std::size_t d) const noexcept;  // w_d[i] (0 unless gtd)
+  // v_d[i] = value, for starting weights: only while feature i has no trace entry (before the
+  // first step or right after start_episode), else std::logic_error.
+  void set_weight(std::size_t i, std::size_t d, Real value);
   std::span<const Real> last_delta() const noexcept { return delta_; }      // δ_d of the last update
   std::span<const Real> last_prediction() const noexcept { return pred_; }  // v_dᵀφ(S_t) before the last update
   const SharedTrace& trace() const noexcept { return trace_; }
   std::size_t resident_bytes() const;  // weight memory actually backed by pages
+  // Checkpoints (bank_state.cpp): weights (only their touched pages), the trace, the lazy
+  // scheme's pending sums; load() into a bank built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
   static constexpr std::size_t kRing = 64;         // lazy: steps of pending sums kept (a power of two)
   static constexpr std::uint64_t kRecompute = 32;  // lazy GTD: A_d recomputed exactly every this many steps
+  // Cache blocks have at least this many demons (shorter row slices cost more loop overhead
+  // than they save; a multiple of a cache line of floats).
+  static constexpr std::size_t kMinBlock = 128;
 
  private:
   // out[d] = Σ_p φ_p m[i_p, d] for d in [d0, d1) (m as stored).
@@ -115,6 +132,8 @@ class PredictionBank {
                      std::size_t d0, std::size_t d1, const std::uint8_t* skip, Real* out) const noexcept;
   Real true_weight(const ZeroedArray<Real>& m, const std::vector<Real>& pending, std::size_t i,
                    std::size_t d) const noexcept;  // m̂[i, d] plus its pending update
+  // Demons per cache block of update_demons (a multiple of a cache line of floats, >= kMinBlock).
+  std::size_t block_demons(const SparseVector& phi, const SparseVector& phi_next) const noexcept;
   void eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
                     const ColumnStep* steps, const Real* reward, const Real* z);
   void lazy_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
@@ -131,6 +150,8 @@ class PredictionBank {
   std::size_t ring_slot(std::uint64_t step) const noexcept { return step & (kRing - 1); }
   bool gtd() const noexcept { return params_.kind == PredictionKind::gtd; }
   bool lazy() const noexcept { return params_.update == BankUpdate::lazy; }
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 
   PredictionBankParams params_;
   std::size_t memory_;

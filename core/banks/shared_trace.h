@@ -29,6 +29,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 // The entries one decay_and_add changed or refreshed, with their values before and after,
 // and which of them carry the step's φ (so that a bank reads φ's rows while syncing them).
 struct TraceChanges {
@@ -68,6 +71,8 @@ class SharedTrace {
   std::uint64_t evictions() const noexcept { return evictions_; }     // entries dropped by the caps so far
   const TraceParams& params() const noexcept { return params_; }
   const TraceChanges& changes() const noexcept { return changes_; }   // reports of the last step
+  void save(StateWriter& out) const;  // every column's entries, scales and step (checkpoints; bank_state.cpp)
+  void load(StateReader& in);         // restores what save() wrote, into a trace of the same shape
 
  private:
   struct Column {
@@ -87,6 +92,8 @@ class SharedTrace {
   void report_old_entries();                      // entries not reported for report_age steps
   void finish_reports(const SparseVector& phi);   // after-values and φ weights, then drop entries no column holds
   void remove_at(std::size_t j) noexcept;         // swap-remove entry j
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 
   std::size_t columns_;
   TraceParams params_;

@@ -28,6 +28,7 @@ class BairdCounterexample : public Environment {
   static constexpr double kDashedProbability = 6.0 / 7.0;  // the book's behaviour policy
 
   explicit BairdCounterexample(const BairdOptions& options = {});
+  bool checkpointable() const noexcept override { return true; }  // save() and load() work
 
   std::size_t state() const noexcept { return state_; }  // current state, 0..6
   // Entry k of the book's feature vector for state s: upper state i has 2 at i and 1 at 7;
@@ -39,6 +40,8 @@ class BairdCounterexample : public Environment {
  private:
   void begin_episode(Rng& rng) override;
   Outcome transition(Index action, Rng& rng) override;
+  void save_state(StateWriter& out) const override;  // the position (see Environment::save)
+  void load_state(StateReader& in) override;
 
   double discount_;
   std::size_t state_ = 0;

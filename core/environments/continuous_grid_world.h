@@ -33,6 +33,7 @@ class ContinuousGridWorld : public Environment {
   static constexpr Index kWest = 3;   // action: x -= move
 
   explicit ContinuousGridWorld(const ContinuousGridWorldOptions& options = {});
+  bool checkpointable() const noexcept override { return true; }  // save() and load() work
 
   double x() const noexcept { return x_; }  // current position
   double y() const noexcept { return y_; }
@@ -42,6 +43,8 @@ class ContinuousGridWorld : public Environment {
  private:
   void begin_episode(Rng& rng) override;
   Outcome transition(Index action, Rng& rng) override;
+  void save_state(StateWriter& out) const override;  // the position (see Environment::save)
+  void load_state(StateReader& in) override;
   void write_observation() noexcept;
 
   ContinuousGridWorldOptions options_;

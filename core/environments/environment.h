@@ -19,6 +19,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -41,6 +44,12 @@ class Environment {
   std::size_t episode_steps() const noexcept { return episode_steps_; }  // steps taken in this episode
   bool started() const noexcept { return started_; }                     // reset(seed) has been called
 
+  // Checkpoints (core/horde/state_archive.h): the current time step, the random stream and
+  // the subclass's state. CheckpointError when the environment cannot be checkpointed.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);  // into an environment built with the same options
+  virtual bool checkpointable() const noexcept { return false; }  // save() and load() work
+
  protected:
   // What one transition produced, besides the observation the subclass wrote.
   struct Outcome {
@@ -59,6 +68,9 @@ class Environment {
   virtual Outcome transition(Index action, Rng& rng) = 0;
   // The observation buffer a subclass writes, sized signals().size().
   double* observation() noexcept { return observation_.data(); }
+  // The subclass's own state for save()/load(); the defaults throw CheckpointError.
+  virtual void save_state(StateWriter& out) const;
+  virtual void load_state(StateReader& in);
 
  private:
   std::string name_;

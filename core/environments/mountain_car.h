@@ -30,6 +30,7 @@ class MountainCar : public Environment {
   static constexpr Index kForward = 2;           // action: throttle +1
 
   explicit MountainCar(const MountainCarOptions& options = {});
+  bool checkpointable() const noexcept override { return true; }  // save() and load() work
 
   double position() const noexcept { return position_; }  // x
   double velocity() const noexcept { return velocity_; }  // v
@@ -40,6 +41,8 @@ class MountainCar : public Environment {
  private:
   void begin_episode(Rng& rng) override;
   Outcome transition(Index action, Rng& rng) override;
+  void save_state(StateWriter& out) const override;  // the position (see Environment::save)
+  void load_state(StateReader& in) override;
   void write_observation() noexcept;
 
   double position_ = 0;

@@ -27,6 +27,7 @@ class RandomWalk : public Environment {
   static constexpr Index kRight = 1;  // action: move one state right
 
   explicit RandomWalk(const RandomWalkOptions& options = {});
+  bool checkpointable() const noexcept override { return true; }  // save() and load() work
 
   std::size_t states() const noexcept { return options_.states; }  // non-terminal states
   std::size_t start() const noexcept { return start_; }            // start state, 1..states
@@ -35,6 +36,8 @@ class RandomWalk : public Environment {
  private:
   void begin_episode(Rng& rng) override;
   Outcome transition(Index action, Rng& rng) override;
+  void save_state(StateWriter& out) const override;  // the position (see Environment::save)
+  void load_state(StateReader& in) override;
 
   RandomWalkOptions options_;
   std::size_t start_;      // resolved start state

@@ -89,6 +89,7 @@ struct DemonDecl {
   std::string gamma;           // γ: a signal name
   std::string lambda;          // λ: a signal name
   std::string interest;        // I: a signal name
+  std::vector<double> initial_weights;  // v₀ (θ₀ of action values, interleaved i·A + a; v₀ of off_pac's critic); empty: 0
 };
 
 struct HordeBlueprint {

@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cstring>
+#include <filesystem>
+
+#include "core/horde/state_archive.h"
 
 namespace horde {
 namespace {
@@ -29,6 +32,26 @@ ExperienceWriter::ExperienceWriter(const std::string& path, const SignalTable& s
     put(out_, static_cast<std::uint32_t>(name.size()));
     out_.write(name.data(), static_cast<std::streamsize>(name.size()));
   }
+}
+
+ExperienceWriter::ExperienceWriter(const std::string& path, const SignalTable& signals, std::uint64_t bytes,
+                                   std::uint64_t records)
+    : path_(path), signals_(signals.size()), records_(records) {
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec || size < bytes)
+    throw ExperienceFileError(path + ": cannot resume the recording: the file " +
+                              (ec ? "is missing" : "has " + std::to_string(size) + " bytes") + ", the checkpoint expects " +
+                              std::to_string(bytes));
+  std::filesystem::resize_file(path, bytes, ec);
+  if (ec) throw ExperienceFileError(path + ": cannot cut the recording back to byte " + std::to_string(bytes));
+  out_.open(path, std::ios::binary | std::ios::app);
+  if (!out_) throw ExperienceFileError(path + ": cannot reopen the experience file");
+}
+
+std::uint64_t ExperienceWriter::bytes() {
+  out_.flush();
+  return static_cast<std::uint64_t>(out_.tellp());
 }
 
 void ExperienceWriter::write_step(StepType type, double reward, double discount, std::span<const double> observation,
@@ -154,6 +177,28 @@ Environment::Outcome ReplayEnvironment::transition(Index action, Rng&) {
   if (type == StepType::first) fail("an episode starts before the previous one ended");
   const bool last = type == StepType::last;
   return Outcome{reward, discount, last && discount == 0, last && discount != 0};
+}
+
+void ReplayEnvironment::save_state(StateWriter& out) const {
+  out.io(path_);
+  out.io(static_cast<std::uint64_t>(const_cast<std::ifstream&>(in_).tellg()));
+  out.io(has_action_);
+  out.io(action_);
+  out.io(behaviour_prob_);
+}
+
+void ReplayEnvironment::load_state(StateReader& in) {
+  std::string path;
+  in.io(path);
+  if (path != path_) in.fail("the checkpoint replays " + path + ", this run replays " + path_);
+  std::uint64_t position = 0;
+  in.io(position);
+  in_.clear();
+  in_.seekg(static_cast<std::streamoff>(position));
+  if (!in_) in.fail("cannot seek " + path_ + " to byte " + std::to_string(position));
+  in.io(has_action_);
+  in.io(action_);
+  in.io(behaviour_prob_);
 }
 
 std::pair<Index, double> ReplayEnvironment::next_action() {

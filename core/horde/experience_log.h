@@ -32,11 +32,15 @@ class ExperienceWriter {
  public:
   // Creates `path` (ExperienceFileError if it cannot) for an environment with these signals.
   ExperienceWriter(const std::string& path, const SignalTable& signals, std::size_t actions);
+  // Reopens a file this writer made, cut back to its first `bytes` (which hold `records`
+  // time steps): a resumed run continues the recording of its checkpoint.
+  ExperienceWriter(const std::string& path, const SignalTable& signals, std::uint64_t bytes, std::uint64_t records);
   // Writes the Horde's current state: call after Horde::start() and after every Horde::step().
   // After a step that ended an episode it writes the terminal step, then the new first step.
   void record(const Horde& horde);
   void flush();                                          // pushes buffered bytes to the file
   std::uint64_t records() const noexcept { return records_; }  // time steps written
+  std::uint64_t bytes();                                 // the file's size with everything written so far
 
  private:
   void write_step(StepType type, double reward, double discount, std::span<const double> observation,
@@ -53,6 +57,7 @@ class ReplayEnvironment final : public Environment, public ActionSource {
   explicit ReplayEnvironment(const std::string& path);  // reads the header (ExperienceFileError)
   std::pair<Index, double> next_action() override;     // the recorded A and π_b(A|S)
   const std::string& path() const noexcept { return path_; }
+  bool checkpointable() const noexcept override { return true; }  // saves its file position
 
  private:
   struct Opened {  // the file, positioned after its header
@@ -66,6 +71,8 @@ class ReplayEnvironment final : public Environment, public ActionSource {
   Outcome transition(Index action, Rng& rng) override;
   bool read_record(StepType& type, double& reward, double& discount);  // false at the end of the file
   [[noreturn]] void fail(const std::string& what);
+  void save_state(StateWriter& out) const override;  // file position and the current record's action
+  void load_state(StateReader& in) override;
 
   std::string path_;
   std::ifstream in_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/horde/state_archive.h"
 #include "core/policies/epsilon_greedy_policy.h"
 #include "core/policies/fixed_policy.h"
 #include "core/policies/gibbs_policy.h"
@@ -126,12 +127,83 @@ Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std:
     solos_.push_back(std::move(solo));
   }
   for (std::size_t s = 0; s < solos_.size(); ++s) tasks_.emplace_back(kNone, s);
+  set_initial_weights();
   for (Index id : model.solo_demons()) needs_next_policies_ |= model.demons()[id].decl.learner == LearnerKind::gq;
   reports_.assign(model.demons().size(), DemonReport{});
   udes_.assign(model.demons().size(), Ude(static_cast<Real>(kUdeRate)));
 }
 
 Horde::~Horde() = default;
+
+// The size of a demon's weight vector: φ's memory, times the actions for action values.
+static Index weight_memory(const HordeModel& model, const CompiledDemon& d) {
+  const Index memory = model.feature_maps()[d.features].map->memory();
+  const bool action_values = d.decl.learner == LearnerKind::gq || d.decl.learner == LearnerKind::greedy_gq;
+  return action_values ? memory * static_cast<Index>(model.actions()) : memory;
+}
+
+std::size_t Horde::rupee_bytes(const HordeModel& model) {
+  std::size_t bytes = 0;
+  for (const CompiledDemon& d : model.demons()) bytes += 2 * sizeof(Real) * weight_memory(model, d);
+  return bytes;
+}
+
+void Horde::monitor_rupee(std::size_t memory_limit) {
+  if (!rupees_.empty()) return;
+  const std::size_t bytes = rupee_bytes(model_);
+  if (bytes > memory_limit)
+    throw std::invalid_argument("RUPEE for " + std::to_string(model_.demons().size()) + " demons needs " +
+                                std::to_string(bytes) + " bytes (two vectors of the weight size per demon), more than " +
+                                std::to_string(memory_limit) + ": leave rupee out of run.log.metrics");
+  rupees_.reserve(model_.demons().size());
+  for (const CompiledDemon& d : model_.demons()) {
+    rupees_.emplace_back(RupeeParams{weight_memory(model_, d), static_cast<Real>(d.decl.alpha), {}, {}, 100000});
+    rupee_phi_.emplace_back(model_.feature_maps()[d.features].map->max_active());
+  }
+}
+
+void Horde::update_rupee(Index demon) {
+  const CompiledDemon& d = model_.demons()[demon];
+  const SparseVector& phi = features_[d.features];  // φ_t (learn() runs before the swap)
+  const Real delta = reports_[demon].delta;
+  Rupee& rupee = rupees_[demon];
+  if (d.bank != kNone) {
+    const SharedTrace& e = banks_[d.bank]->trace();
+    const std::size_t k = banks_[d.bank]->column_of(d.slot), K = e.columns();
+    const Real scale = e.scale(k);
+    reports_[demon].rupee = rupee.update_entries(delta, phi, [&](auto&& f) {
+      for (std::size_t j = 0; j < e.size(); ++j) f(e.indices()[j], scale * e.stored()[j * K + k]);
+    });
+    return;
+  }
+  const Solo& solo = *solos_[d.slot];
+  if (solo.off_pac) {
+    reports_[demon].rupee = rupee.update(delta, phi, solo.off_pac->critic_trace());
+    return;
+  }
+  SparseVector& phi_sa = rupee_phi_[demon];  // φ(S_t, A_t) in the interleaved layout i·A + a
+  const Index A = static_cast<Index>(model_.actions());
+  phi_sa.clear();
+  for (std::size_t k = 0; k < phi.size(); ++k) phi_sa.push(phi.index(k) * A + action_, phi.value(k));
+  reports_[demon].rupee = rupee.update(delta, phi_sa, solo.gq ? solo.gq->trace() : solo.greedy->trace());
+}
+
+void Horde::set_initial_weights() {
+  for (Index id = 0; id < model_.demons().size(); ++id) {
+    const CompiledDemon& d = model_.demons()[id];
+    const std::vector<double>& init = d.decl.initial_weights;
+    if (init.empty()) continue;
+    if (d.bank != kNone) {
+      for (std::size_t i = 0; i < init.size(); ++i) banks_[d.bank]->set_weight(i, d.slot, static_cast<Real>(init[i]));
+      continue;
+    }
+    const std::vector<Real> weights(init.begin(), init.end());
+    Solo& solo = *solos_[d.slot];
+    if (solo.gq) solo.gq->set_weights(weights);
+    if (solo.greedy) solo.greedy->set_weights(weights);
+    if (solo.off_pac) solo.off_pac->set_critic_weights(weights);
+  }
+}
 
 std::span<const Real> Horde::policy(Index p) const noexcept {
   return {probs_.data() + static_cast<std::size_t>(p) * model_.actions(), model_.actions()};
@@ -295,6 +367,7 @@ void Horde::learn(const TimeStep& ts) {
     reports_[model_.solo_demons()[s]].delta = solos_[s]->delta;
   }
   for (std::size_t d = 0; d < reports_.size(); ++d) reports_[d].ude = udes_[d].update(reports_[d].delta);
+  if (!rupees_.empty()) pool_.run(rupees_.size(), [&](std::size_t d) { update_rupee(static_cast<Index>(d)); });
 }
 
 void Horde::check_finite() {
@@ -346,6 +419,102 @@ Real Horde::predict(Index demon) const {
   if (solo.gq) return solo.gq->predict(phi, action_);
   if (solo.greedy) return solo.greedy->predict(phi, action_);
   return solo.off_pac->predict(phi);
+}
+
+Real Horde::weight(Index demon, std::size_t i) const {
+  const CompiledDemon& d = model_.demons()[demon];
+  if (d.bank != kNone) return banks_[d.bank]->weight(i, d.slot);
+  const Solo& solo = *solos_[d.slot];
+  const std::span<const Real> w = solo.gq       ? solo.gq->weights()
+                                  : solo.greedy ? solo.greedy->weights()
+                                                : solo.off_pac->critic_weights();
+  return w[i];
+}
+
+// ---- checkpoints ----
+
+namespace {
+
+void io_features(StateWriter& out, const SparseVector& v) {
+  out.io(static_cast<std::uint64_t>(v.size()));
+  out.bytes(v.indices(), v.size() * sizeof(Index));
+  out.bytes(v.values(), v.size() * sizeof(Real));
+}
+
+void io_features(StateReader& in, SparseVector& v) {
+  std::uint64_t n = 0;
+  in.io(n);
+  if (n > v.capacity()) in.fail("a feature vector of " + std::to_string(n) + " entries (capacity " + std::to_string(v.capacity()) + ")");
+  std::vector<Index> index(n);
+  std::vector<Real> value(n);
+  in.bytes(index.data(), n * sizeof(Index));
+  in.bytes(value.data(), n * sizeof(Real));
+  v.clear();
+  for (std::size_t k = 0; k < n; ++k) v.push(index[k], value[k]);
+}
+
+}  // namespace
+
+template <class Self, class Archive>
+void Horde::fields(Self& self, Archive& a) {
+  a.section("horde");
+  a.io(self.behaviour_rng_);
+  a.io(self.signals_);
+  a.io(self.next_signals_);
+  a.io(self.arrived_);
+  a.io(self.last_step_.type);
+  a.io(self.last_step_.reward);
+  a.io(self.last_step_.discount);
+  for (auto* features : {&self.features_, &self.next_features_})
+    for (auto& v : *features) io_features(a, v);
+  a.io(self.probs_);
+  a.io(self.next_probs_);
+  for (auto& r : self.reports_) {
+    a.io(r.prediction);
+    a.io(r.delta);
+    a.io(r.ude);
+    a.io(r.rupee);
+  }
+  for (auto& u : self.udes_) a.object(u);
+  for (auto& r : self.rupees_) a.object(r);
+  for (auto& b : self.banks_) a.object(*b);
+  for (auto& solo : self.solos_) {
+    a.io(solo->prediction);
+    a.io(solo->delta);
+    if (solo->gq) a.object(*solo->gq);
+    if (solo->greedy) a.object(*solo->greedy);
+    if (solo->off_pac) a.object(*solo->off_pac);
+  }
+  a.io(self.action_);
+  a.io(self.behaviour_prob_);
+  a.io(self.steps_);
+  a.io(self.episodes_);
+  a.io(self.episode_steps_);
+  a.io(self.episode_ended_);
+  a.io(self.started_);
+  a.object(self.env_);
+}
+
+void Horde::save(StateWriter& out) const {
+  if (!started_) throw CheckpointError("Horde::save before start(): there is no state to save yet");
+  for (std::uint64_t n : {signals_.size(), features_.size(), probs_.size(), banks_.size(), solos_.size(),
+                          reports_.size(), rupees_.size()})
+    out.io(n);
+  fields(*this, out);
+}
+
+void Horde::load(StateReader& in) {
+  in.expect(signals_.size(), "signals");
+  in.expect(features_.size(), "feature maps");
+  in.expect(probs_.size(), "policy probabilities");
+  in.expect(banks_.size(), "banks");
+  in.expect(solos_.size(), "solo demons");
+  in.expect(reports_.size(), "demons");
+  in.expect(rupees_.size(), "RUPEE monitors (run.log.metrics must list rupee as when the checkpoint was written)");
+  fields(*this, in);
+  if (signals_.size() != next_signals_.size() || arrived_.size() != signals_.size() ||
+      probs_.size() != next_probs_.size())
+    in.fail("inconsistent Horde state");
 }
 
 }  // namespace horde

@@ -17,6 +17,7 @@
 #include "core/learners/gq_lambda.h"
 #include "core/learners/greedy_gq.h"
 #include "core/learners/off_pac.h"
+#include "core/monitors/rupee.h"
 #include "core/monitors/ude.h"
 #include "core/policies/policy.h"
 #include "core/rng.h"
@@ -36,6 +37,7 @@ struct DemonReport {
   Real prediction = 0;  // v(S_t) (or Q(S_t, A_t)) before the update
   Real delta = 0;       // δ_t
   Real ude = 0;         // UDE after this step
+  Real rupee = 0;       // RUPEE after this step (0 unless monitor_rupee() was called)
 };
 
 class Horde {
@@ -45,6 +47,13 @@ class Horde {
   ~Horde();
 
   void set_action_source(ActionSource* source) noexcept { action_source_ = source; }  // null: the behaviour
+  // From now on, RUPEE (core/monitors/rupee.h) is computed for every demon each step, from its
+  // δ, φ_t and trace after the update. Costs two vectors of the demon's weight size per demon
+  // and O(|e|) per demon per step; std::invalid_argument if they would exceed memory_limit bytes.
+  void monitor_rupee(std::size_t memory_limit = kRupeeMemoryLimit);
+  static constexpr std::size_t kRupeeMemoryLimit = std::size_t{4} << 30;  // bytes of RUPEE vectors
+  static std::size_t rupee_bytes(const HordeModel& model);  // what monitor_rupee() would allocate
+  bool monitors_rupee() const noexcept { return !rupees_.empty(); }
   void start();  // resets the environment (seeded), computes S_0 and chooses A_0
   void step();   // one transition S_t, A_t -> S_{t+1} and every demon's update
 
@@ -64,9 +73,20 @@ class Horde {
   const DemonReport& report(Index demon) const noexcept { return reports_[demon]; }
   std::span<const DemonReport> reports() const noexcept { return reports_; }
   Real predict(Index demon) const;  // the demon's current prediction at S_t (value; Q(S_t,A_t) for action values)
+  // The demon's weight i: v_i, θ_i of action values (interleaved, i = feature·A + action), or
+  // off_pac's critic v_i. For inspection and tests (a solo demon's read costs O(trace)).
+  Real weight(Index demon, std::size_t i) const;
   const HordeModel& model() const noexcept { return model_; }
   std::size_t threads() const noexcept { return pool_.threads(); }
   const PredictionBank& bank(Index b) const { return *banks_[b]; }
+  // Checkpoints (core/horde/state_archive.h): every demon's weights and traces, the monitors,
+  // the signals, features and policies at S_t, the action, the counters, the behaviour's
+  // random stream and the environment (CheckpointError if it cannot be saved). Call between
+  // steps, after start(). load() restores them into a Horde built from the same model on an
+  // environment built with the same options (any thread count); the next step() then
+  // continues exactly as the saved Horde's would. Lua functions are assumed pure.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
 
  private:
   struct Solo;  // one gq / greedy_gq / off_pac learner and its scratch
@@ -79,6 +99,10 @@ class Horde {
   void choose_action();
   void begin_episode();
   void check_finite();
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
+  void set_initial_weights();
+  void update_rupee(Index demon);  // RUPEE of one demon after learn() (before traces are cleared)  // the demons' declared initial_weights (the model checked their sizes)
 
   const HordeModel& model_;
   Environment& env_;
@@ -102,6 +126,8 @@ class Horde {
   std::vector<std::size_t> chunks_;                    // per bank: number of demon chunks
   std::vector<DemonReport> reports_;
   std::vector<Ude> udes_;
+  std::vector<Rupee> rupees_;                          // per demon, when monitored (else empty)
+  std::vector<SparseVector> rupee_phi_;                // per demon: φ in weight space (action values: φ(S,A))
 
   Index action_ = 0;
   Real behaviour_prob_ = 1;

@@ -41,6 +41,11 @@ ParamSpec per_feature() {
   return boolean_param("per_feature", "step sizes are divided by the number of active features of φ", false);
 }
 
+ParamSpec initial_weights() {
+  return typed_param("initial_weights", ParamSpec::Type::numbers,
+                     "starting weights, one per feature of φ (× actions for action values); default all 0", false);
+}
+
 LearnerBuilder fill(LearnerKind kind) {
   return [kind](const Params& p, DemonDecl& d) {
     d.learner = kind;
@@ -49,6 +54,7 @@ LearnerBuilder fill(LearnerKind kind) {
     d.alpha_u = p.number_or("alpha_u", 0);
     d.step_sizes_per_feature = p.boolean("per_feature");
     d.trace = read_trace(p, "trace_");
+    if (p.has("initial_weights")) d.initial_weights = p.numbers("initial_weights");
     if (kind == LearnerKind::off_pac) {
       d.actor_trace = read_trace(p, "actor_trace_");
       const std::string decay = p.text("actor_decay");
@@ -63,19 +69,19 @@ LearnerTable make_table() {
   LearnerTable t("learner");
   const auto trace = trace_params("trace_", "trace");
   t.add({"td", "TD(λ), on-policy state-value prediction (nexting)",
-         with({alpha("alpha", "step size α"), per_feature()}, trace), fill(LearnerKind::td)});
+         with({alpha("alpha", "step size α"), per_feature(), initial_weights()}, trace), fill(LearnerKind::td)});
   t.add({"gtd", "GTD(λ), off-policy state-value prediction",
-         with({alpha("alpha", "step size α_v of the values"), alpha_w(0), per_feature()}, trace),
+         with({alpha("alpha", "step size α_v of the values"), alpha_w(0), per_feature(), initial_weights()}, trace),
          fill(LearnerKind::gtd)});
   t.add({"emphatic_td", "emphatic TD(λ) (Sutton, Mahmood & White 2016), off-policy prediction with interest",
-         with({alpha("alpha", "step size α"), per_feature()}, trace), fill(LearnerKind::emphatic_td)});
+         with({alpha("alpha", "step size α"), per_feature(), initial_weights()}, trace), fill(LearnerKind::emphatic_td)});
   t.add({"gq", "GQ(λ), off-policy action-value prediction for any target policy",
-         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature()}, trace), fill(LearnerKind::gq)});
+         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights()}, trace), fill(LearnerKind::gq)});
   t.add({"greedy_gq", "Greedy-GQ(λ), off-policy control (the paper's Algorithm 1)",
-         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature()}, trace), fill(LearnerKind::greedy_gq)});
+         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights()}, trace), fill(LearnerKind::greedy_gq)});
   t.add({"off_pac", "Off-PAC, off-policy actor-critic with a Gibbs actor (the paper's Algorithm 2)",
          with(with({alpha("alpha", "critic step size α_v"), alpha_w(0), alpha("alpha_u", "actor step size α_u"),
-                    per_feature(),
+                    per_feature(), initial_weights(),
                     text_param("actor_decay", "actor trace decay: γλ (default), γ(S_t)λ(S_t+1) as printed, or λ",
                                {"gamma_lambda", "gamma_lambda_next", "lambda"}, "gamma_lambda")},
                    trace),

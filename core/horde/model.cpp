@@ -95,6 +95,28 @@ void check_step_sizes(Compiler& c, const std::string& item, const DemonDecl& d) 
   if (d.learner == LearnerKind::off_pac) positive(d.alpha_u, "learner.alpha_u");
 }
 
+// initial_weights, when given, has one finite value per weight: φ's features, times the
+// actions for action values (the interleaved layout i·A + a).
+void check_initial_weights(Compiler& c, const std::string& item, const DemonDecl& d, const FeatureMap* map,
+                           std::size_t actions) {
+  if (d.initial_weights.empty() || !map) return;
+  const bool action_values = d.learner == LearnerKind::gq || d.learner == LearnerKind::greedy_gq;
+  const std::size_t expected = static_cast<std::size_t>(map->memory()) * (action_values ? actions : 1);
+  if (d.initial_weights.size() != expected) {
+    std::string what = "has " + std::to_string(d.initial_weights.size()) + " values: expected " +
+                       std::to_string(expected) + " (one per feature of '" + d.features + "'";
+    what.append(action_values ? " and action, in the order feature·actions + action)" : ")");
+    c.error(item, d.name, "learner.initial_weights", what);
+    return;
+  }
+  for (std::size_t i = 0; i < expected; ++i)
+    if (!std::isfinite(d.initial_weights[i])) {
+      c.error(item, d.name, "learner.initial_weights",
+              "value " + std::to_string(i) + " is " + std::to_string(d.initial_weights[i]) + ": expected a finite number");
+      return;
+    }
+}
+
 }  // namespace
 
 ModelErrors::ModelErrors(std::vector<ModelError> errors)
@@ -187,6 +209,8 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
         cd.decl.alpha_u /= static_cast<double>(blueprint_.features[actor].map->max_active());
       cd.decl.step_sizes_per_feature = false;  // applied
     }
+    check_initial_weights(c, item, d, cd.features != kNone ? blueprint_.features[cd.features].map.get() : nullptr,
+                          actions_);
     try {
       validate("trace", d.trace);
     } catch (const std::exception& e) {

@@ -24,6 +24,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 struct GQLambdaParams {
   Index state_memory = 0;  // M_s: state feature indices are below it (>= 1)
   Index actions = 0;       // A (>= 1); weights hold M_s·A entries (< 2^31)
@@ -56,6 +59,15 @@ class GQLambda {
  private:
   GQLambdaParams params_;
   TracedWeights tw_;  // θ, w and e over the state-action weights, with deferred trace updates
+
+ public:
+  // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 };
 
 }  // namespace horde

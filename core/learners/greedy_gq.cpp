@@ -90,6 +90,10 @@ Real GreedyGQ::update(const SparseVector& phi, Index action, Real behaviour_prob
   if (bootstrap && correction != 0) tw_.add_theta_scaled(phi_next, A, greedy_next, -correction);
   const Real w_correction = params_.alpha_w * w_phi;
   if (w_correction != 0) tw_.add_w_scaled(phi, A, action, -w_correction);
+  // Applied at once: the next step reads whole rows of θ at S and S' (3·|φ| rows of A weights,
+  // each checked entry by entry when updates are pending), while the trace, cut whenever a
+  // non-greedy action is taken, holds a few hundred entries: one pass over it is cheaper.
+  tw_.flush_all();
   return delta;
 }
 

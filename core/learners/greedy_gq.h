@@ -26,6 +26,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 struct GreedyGQParams {
   Index state_memory = 0;  // M_s: state feature indices are below it (>= 1)
   Index actions = 0;       // A (>= 1); weights hold M_s·A entries (< 2^31)
@@ -64,6 +67,15 @@ class GreedyGQ {
   std::vector<Real> q_;      // action values at S_t or S_{t+1} (scratch, no allocation per step)
   Real rho_ = 0;             // ρ of the last update
   Index greedy_ = 0;         // A* at S_t of the last update
+
+ public:
+  // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 };
 
 }  // namespace horde

@@ -39,6 +39,7 @@ Real GTDLambda::update(const SparseVector& phi, const SparseVector& phi_next, co
   if (bootstrap) require_indices_below(where, "phi_next", phi_next, params_.memory);
   // e = ρ(Iφ + γλe), in the same pass as vᵀφ and wᵀφ (v and w as before this step: the
   // trace's bookkeeping never changes the true weights).
+  if (bootstrap) vw_.prefetch(phi_next);  // read after the pass over φ
   vw_.decay(t.rho * t.gamma * t.lambda);
   Real w_phi = 0;
   const Real v_phi = vw_.add_scaled_and_dot(phi, 1, 0, t.rho * t.interest, &w_phi);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "core/check.h"
 
@@ -112,14 +113,21 @@ void LazyTrace::select_dead() {
 }
 
 void LazyTrace::select_evictions() {
-  const std::size_t excess = index_.size() + staged_index_.size() - params_.cap;
+  // Sizes and data pointers in locals: the loops' stores (slots, bins) would otherwise make
+  // the compiler reload them from the vectors at every iteration.
+  const std::size_t staged = staged_index_.size();
+  const Index* staged_index = staged_index_.data();
+  const Real* staged_value = staged_value_.data();
+  std::int32_t* slot = slot_.data();
+  const std::size_t excess = index_.size() + staged - params_.cap;
   // The staged entries join the histogram (a run of equal bins is counted once); then every
   // entry in a bin below the cut bin goes and the cut bin alone is ordered.
-  staged_bin_.resize(staged_index_.size());
+  staged_bin_.resize(staged);
+  std::int32_t* staged_bin = staged_bin_.data();
   int run_bin = -1, run = 0;
-  for (std::size_t k = 0; k < staged_index_.size(); ++k) {
-    const int b = bin_of(staged_value_[k]);
-    staged_bin_[k] = b;
+  for (std::size_t k = 0; k < staged; ++k) {
+    const int b = bin_of(staged_value[k]);
+    staged_bin[k] = b;
     if (b != run_bin) {
       if (run) count(run_bin, run);
       run_bin = b;
@@ -135,13 +143,13 @@ void LazyTrace::select_evictions() {
   std::size_t staged_at_or_below = 0;
   run_bin = -1;
   run = 0;
-  for (std::size_t k = 0; k < staged_index_.size(); ++k) {
-    const int b = staged_bin_[k];
+  for (std::size_t k = 0; k < staged; ++k) {
+    const int b = staged_bin[k];
     if (b > cut) continue;
     ++staged_at_or_below;
     if (b < cut) {  // dropped before it was ever stored (histogram runs counted at once)
-      slot_[staged_index_[k]] = kAbsent;
-      staged_bin_[k] = -1;
+      slot[staged_index[k]] = kAbsent;
+      staged_bin[k] = -1;
       if (b != run_bin) {
         if (run) count(run_bin, -run);
         run_bin = b;
@@ -149,7 +157,7 @@ void LazyTrace::select_evictions() {
       }
       ++run;
     } else {
-      candidates_.push_back({std::abs(staged_value_[k]), staged_index_[k], -1 - static_cast<std::int32_t>(k)});
+      candidates_.push_back({std::abs(staged_value[k]), staged_index[k], -1 - static_cast<std::int32_t>(k)});
     }
   }
   if (run) count(run_bin, -run);
@@ -157,7 +165,11 @@ void LazyTrace::select_evictions() {
   if (at_or_below > staged_at_or_below) scan_stored(cut);  // some stored entries are at or below the cut bin
   const bool clamped = cut == 0 || cut == kBins - 1;  // (double) bins that lump exponents together
   // candidates_[0, sure) are losers without ordering; the rest is ordered.
-  const std::size_t sure = candidates_.size() > kRefineAbove && !clamped ? refine_candidates(from_cut) : 0;
+  std::size_t sure = 0;
+  if (candidates_.size() > kRefineAbove) {
+    sure = split_by_magnitude(from_cut);
+    if (sure == kTooManyMagnitudes) sure = clamped ? 0 : refine_candidates(from_cut);
+  }
   // Drop order: smaller magnitude first; on equal magnitudes the higher index goes first
   // (SparseTrace keeps the lower index), so the kept set is deterministic.
   auto drops_first = [](const Candidate& a, const Candidate& b) {
@@ -168,14 +180,15 @@ void LazyTrace::select_evictions() {
                      candidates_.begin() + static_cast<std::ptrdiff_t>(from_cut - 1), candidates_.end(), drops_first);
   const std::size_t scanned = doomed_.size();
   int staged_losers = 0;  // all in the cut bin: counted out of the histogram at once
+  const Candidate* candidates = candidates_.data();
   for (std::size_t c = 0; c < from_cut; ++c) {
-    const Candidate& loser = candidates_[c];
+    const Candidate& loser = candidates[c];
     if (loser.where >= 0) {
       doomed_.push_back(static_cast<std::uint32_t>(loser.where));
     } else {
       const std::size_t k = static_cast<std::size_t>(-1 - loser.where);
-      slot_[staged_index_[k]] = kAbsent;
-      staged_bin_[k] = -1;
+      slot[staged_index[k]] = kAbsent;
+      staged_bin[k] = -1;
       ++staged_losers;
     }
   }
@@ -263,6 +276,45 @@ std::size_t LazyTrace::refine_candidates(std::size_t from_cut) {
     sure += below;
   }
   return sure;
+}
+
+std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
+  // Counts per distinct magnitude in a small open-addressing table (hashed on the bits), then
+  // the cut magnitude m* from the counts in ascending order: candidates below m* are sure
+  // losers, those above it stay (erased from candidates_), the ties at m* are left for the
+  // caller to order by index: candidates_ = [sure losers | ties at m*].
+  constexpr std::size_t kSlots = 2 * kFewMagnitudes;  // a power of two, at most half full
+  struct Count {
+    Real magnitude;
+    std::uint32_t count;  // 0: empty slot
+  };
+  Count table[kSlots] = {};
+  std::size_t distinct = 0;
+  for (const Candidate& c : candidates_) {
+    if (!(c.magnitude == c.magnitude)) return kTooManyMagnitudes;  // NaN: no order by value
+    const auto bits = std::bit_cast<std::conditional_t<sizeof(Real) == 4, std::uint32_t, std::uint64_t>>(c.magnitude);
+    std::size_t h = static_cast<std::size_t>((static_cast<std::uint64_t>(bits) * 0x9E3779B97F4A7C15ull) >> 58);
+    while (table[h].count != 0 && table[h].magnitude != c.magnitude) h = (h + 1) & (kSlots - 1);
+    if (table[h].count == 0) {
+      if (distinct == kFewMagnitudes) return kTooManyMagnitudes;
+      table[h].magnitude = c.magnitude;
+      ++distinct;
+    }
+    ++table[h].count;
+  }
+  Count sorted[kFewMagnitudes];
+  std::size_t d = 0;
+  for (const Count& slot : table)
+    if (slot.count != 0) sorted[d++] = slot;
+  std::sort(sorted, sorted + d, [](const Count& a, const Count& b) { return a.magnitude < b.magnitude; });
+  std::size_t below = 0, t = 0;
+  while (below + sorted[t].count < from_cut) below += sorted[t++].count;  // from_cut <= candidates: t < d
+  const Real cut = sorted[t].magnitude;
+  const auto end_below = std::partition(candidates_.begin(), candidates_.end(),
+                                        [cut](const Candidate& c) { return c.magnitude < cut; });
+  const auto end_at = std::partition(end_below, candidates_.end(), [cut](const Candidate& c) { return c.magnitude == cut; });
+  candidates_.erase(end_at, candidates_.end());
+  return below;
 }
 
 std::size_t LazyTrace::count_up_to(int bin) const noexcept {

@@ -13,9 +13,11 @@
 //  - entries new in a step are staged, not inserted, until settle() knows the cut: one that
 //    would be evicted at once (most of Off-PAC's 12·289 actor-gradient entries) costs only
 //    its staging; a histogram of log-magnitudes, updated where entries change, locates the
-//    cut bin; only that bin is ordered (refined by a second histogram when large, then
-//    nth_element), those below it go without sorting, and the stored entries are scanned
-//    only when some of them may go.
+//    cut bin; only that bin is ordered (when large: split by counting its distinct magnitudes
+//    if they are few, as an actor's are, else refined by a second histogram; then
+//    nth_element on what is left), those below it go without sorting, and the stored
+//    entries are scanned only when some of them may go;
+//  - after flush_all() nothing is pending until the next accumulate(): flushes return at once.
 // Semantics per step (decay(f); add(...)...; settle()), as SparseTrace::scale_and_add + cap:
 // e = f·e, entries with |e_i| < threshold are dropped (an entry added in this step is kept
 // until the next step, as SparseTrace keeps a fresh entry until its next decay), then the
@@ -23,6 +25,7 @@
 // ties broken by keeping the lower index.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -39,6 +42,9 @@
 #include "core/sparse_vector.h"
 
 namespace horde {
+
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
 
 // What a LazyTrace tells its learner. A learner passes its own struct with these members;
 // this one ignores everything (a trace used on its own, e.g. as a monitor's input).
@@ -77,13 +83,17 @@ class LazyTrace {
   // The learners' fused pass: for each entry k of phi, i = index_k·stride + offset: flushes
   // i, calls visit(i, x_k, change) with its weights exact and old (change: stored value before
   // and after), having added c·x_k to e_i. With c = 0 (accumulating) nothing is added and
-  // change is {stored, stored}.
+  // change is {stored, stored}. visit is taken and returned by value, so that sums it keeps stay
+  // in registers through the loop.
   template <class L, class Visit>
-  void add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit&& visit);
+  Visit add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit visit);
   template <class L>
   void settle(L& listener);                           // ends the adds: threshold and cap
   void settle() { NoTraceListener l; settle(l); }
-  void accumulate(double a) noexcept { accumulated_ += a * static_cast<double>(scale_); }  // weights += a·α·e, deferred
+  void accumulate(double a) noexcept {  // weights += a·α·e, deferred
+    accumulated_ += a * static_cast<double>(scale_);
+    if (a != 0) nothing_pending_ = false;
+  }
 
   // ---- deferred updates ----
   template <class L>
@@ -95,6 +105,7 @@ class LazyTrace {
   template <class L>
   void flush_all(L& listener);        // applies every pending update (O(entries))
   double pending(Index i) const noexcept;  // stored_i·(S − mark_i): θ_i(true) = θ_i + α·pending(i)
+  void prefetch(Index i) const noexcept { __builtin_prefetch(slot_.data() + i); }  // i's slot, soon read
 
   // ---- reading e ----
   std::size_t size() const noexcept { return index_.size(); }       // stored entries (all live after settle())
@@ -149,6 +160,12 @@ class LazyTrace {
   void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
   static Real lower_edge(int bin) noexcept;        // smallest |x| with bin_of(x) >= bin
   std::size_t refine_candidates(std::size_t from_cut);  // shrinks a large cut bin digit by digit; returns the sure losers
+  // Like refine_candidates when the cut bin holds at most kFewMagnitudes distinct magnitudes
+  // (an actor's fresh entries share a dozen values ρ·π(b)): returns the sure losers, or
+  // kTooManyMagnitudes (candidates_ unchanged).
+  std::size_t split_by_magnitude(std::size_t from_cut);
+  static constexpr std::size_t kFewMagnitudes = 32;                    // most distinct magnitudes it counts
+  static constexpr std::size_t kTooManyMagnitudes = ~std::size_t{0};  // its answer beyond that
   template <class L>
   void remove_doomed(L& listener);                 // flush, report and remove doomed_ (ascending positions)
   template <class L>
@@ -176,6 +193,16 @@ class LazyTrace {
   std::uint64_t step_ = 1;              // incremented by decay(); touched_ compares against it
   std::uint64_t steps_since_reset_ = 0;
   std::uint64_t evictions_ = 0;
+  bool nothing_pending_ = false;        // every mark equals S (set by flush_all): flushes are no-ops
+
+ public:
+  // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 };
 
 // ---- inline and template members ----
@@ -229,6 +256,7 @@ inline double LazyTrace::pending(Index i) const noexcept {
 
 template <class L>
 [[gnu::always_inline]] inline void LazyTrace::flush(Index i, L& listener) {
+  if (nothing_pending_) return;
   const std::int32_t pos = slot_[i];
   if (pos < 0) return;
   const std::size_t k = static_cast<std::size_t>(pos);
@@ -240,6 +268,7 @@ template <class L>
 
 template <class L>
 void LazyTrace::flush_row(Index first, Index count, L& listener) {
+  if (nothing_pending_) return;
   const std::int32_t* slots = slot_.data() + first;
   // Stored positions are >= 0, absent and staged entries negative: the AND of the row is
   // negative exactly when nothing in it is stored.
@@ -260,6 +289,7 @@ void LazyTrace::flush_row(Index first, Index count, L& listener) {
 template <Index kCount, class L>
 void LazyTrace::flush_row(Index first, L& listener) {
   static_assert(kCount <= 32, "a row's stored entries are found through a 32-bit mask");
+  if (nothing_pending_) return;
   const std::int32_t* slots = slot_.data() + first;
   // Bit b set when slot b is stored (>= 0). With SSE2 the sign bits of four slots at a time.
   std::uint32_t stored_mask = 0;
@@ -287,13 +317,18 @@ void LazyTrace::flush_row(Index first, L& listener) {
 
 template <class L>
 void LazyTrace::flush_all(L& listener) {
+  if (nothing_pending_) return;
+  // Local copies and the marks written afterwards in one fill: the listener's stores cannot
+  // then alias anything the loop reads.
   const std::size_t n = index_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    if (mark_[k] != accumulated_) {
-      listener.flush(index_[k], static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-      mark_[k] = accumulated_;
-    }
-  }
+  const double sum = accumulated_;
+  const Index* idx = index_.data();
+  const Real* s = stored_.data();
+  const double* mark = mark_.data();
+  for (std::size_t k = 0; k < n; ++k)
+    if (mark[k] != sum) listener.flush(idx[k], static_cast<double>(s[k]) * (sum - mark[k]));
+  std::fill(mark_.begin(), mark_.end(), sum);
+  nothing_pending_ = true;
 }
 
 template <class L>
@@ -388,7 +423,7 @@ inline void LazyTrace::add(const SparseVector& phi, Real c) {
 }
 
 template <class L, class Visit>
-void LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit&& visit) {
+Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit visit) {
   const Index* idx = phi.indices();
   const Real* val = phi.values();
   const std::size_t n = phi.size();
@@ -399,27 +434,28 @@ void LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Re
       const Real s = stored_at(i);
       visit(i, val[k], StoredChange{s, s});
     }
-    return;
+    return visit;
   }
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = idx[k] * stride + offset;
     const StoredChange change = add(i, c * val[k], listener);  // flushes i first
     visit(i, val[k], change);
   }
+  return visit;
 }
 
 template <class L>
 void LazyTrace::add_row(Index first, Index count, const Real* values, L& listener) {
-  const std::int32_t* slots = slot_.data() + first;
+  std::int32_t* slots = slot_.data() + first;
   if (staged_index_.capacity() < staged_index_.size() + count) {  // rare: beyond the reserved room
     staged_index_.reserve(2 * (staged_index_.size() + count));
     staged_value_.reserve(2 * (staged_index_.size() + count));
   }
+  const bool accumulating = params_.kind == TraceKind::accumulating;
   for (Index b = 0; b < count; ++b) {
-    const std::int32_t pos = slots[b];
-    if (pos == kAbsent) {  // the common case for an actor: a new entry, staged
-      if (values[b] == 0 && params_.kind == TraceKind::accumulating) continue;
-      slot_[first + b] = -2 - static_cast<std::int32_t>(staged_index_.size());
+    if (slots[b] == kAbsent) {  // the common case for an actor: a new entry, staged
+      if (values[b] == 0 && accumulating) continue;
+      slots[b] = -2 - static_cast<std::int32_t>(staged_index_.size());
       staged_index_.push_back(first + b);
       staged_value_.push_back(values[b] * inverse_scale_);
     } else {

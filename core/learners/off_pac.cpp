@@ -89,6 +89,7 @@ Real OffPAC::update(const SparseVector& phi, const SparseVector& phi_next, const
 Real OffPAC::critic_step(const SparseVector& phi, const SparseVector& phi_next, const Transition& t) {
   // GTD(λ), as gtd_lambda.cpp, with this step's ρ.
   const bool bootstrap = t.gamma_next != 0;
+  if (bootstrap) critic_.prefetch(phi_next);  // read after the pass over φ
   critic_.decay(rho_ * t.gamma * t.lambda);  // eᵛ = ρ(Iφ + γλeᵛ), in the pass that reads vᵀφ, wᵀφ
   Real w_phi = 0;
   const Real v_phi = critic_.add_scaled_and_dot(phi, 1, 0, rho_ * t.interest, &w_phi);
@@ -117,7 +118,10 @@ void OffPAC::actor_step(const SparseVector& psi, Index action, Real delta, const
     }
   }
   actor_.settle();
-  actor_.update(delta);  // u += α_u δ eᵘ, deferred
+  actor_.update(delta);  // u += α_u δ eᵘ
+  // Applied at once: next step reads and changes nearly every stored entry (its rows of ψ),
+  // and one pass over the trace is cheaper than the per-entry checks of lazy reads.
+  actor_.flush_all();
 }
 
 void OffPAC::set_actor_weights(std::span<const Real> u) {

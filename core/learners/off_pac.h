@@ -26,6 +26,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 enum class ActorTraceDecay {
   gamma_lambda,       // d = γ(S_t)·λ(S_t): the critic's decay (default)
   gamma_lambda_next,  // d = γ(S_t)·λ(S_{t+1}): the paper's Algorithm 2 as printed
@@ -65,6 +68,7 @@ class OffPAC {
   std::span<const Real> correction_weights() const { return critic_.w_span(); }  // w (likewise)
   std::span<const Real> actor_weights() const { return actor_.theta_span(); }    // u (interleaved layout; likewise)
   void set_actor_weights(std::span<const Real> u);                               // u = u (size M_s·A)
+  void set_critic_weights(std::span<const Real> v) { critic_.set_theta(v); }     // v = v (size critic memory)
   const LazyTrace& critic_trace() const noexcept { return critic_.trace(); }     // eᵛ after the last update
   const LazyTrace& actor_trace() const noexcept { return actor_.trace(); }       // eᵘ after the last update
   const OffPACParams& params() const noexcept { return params_; }
@@ -80,6 +84,15 @@ class OffPAC {
   std::vector<Real> pi_;        // π(·|S_t), A entries (scratch, no allocation per step)
   std::vector<Real> gradient_;  // one feature's row of ∇log π, A entries (scratch)
   Real rho_ = 0;
+
+ public:
+  // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 };
 
 }  // namespace horde

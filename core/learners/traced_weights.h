@@ -23,6 +23,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 class TracedWeights {
  public:
   // memory weights in θ (and in w when with_correction); α_θ, α_w are the step sizes that
@@ -31,6 +34,13 @@ class TracedWeights {
 
   void start_episode();                          // e = 0 (pending updates applied first)
   void flush(Index i) { Listener l = listener(); e_.flush(i, l); }  // θ_i (and w_i) exact in theta()/w() arrays
+  // Every pending update applied now (O(|e|), one sequential pass); later flushes are free
+  // until the next update(). Cheaper than lazy reads when the next step reads many rows of
+  // weights and the trace is small or nearly all read anyway (Greedy-GQ, Off-PAC's actor).
+  void flush_all() {
+    WeightsOnly l{theta_.data(), with_correction_ ? w_.data() : nullptr, alpha_theta_, alpha_w_};
+    e_.flush_all(l);
+  }
   void flush_rows(const SparseVector& phi, Index actions) const;  // flush(i·A + b) for every index i of phi and b < A
   // The bulk operations below work on the weights i·stride + offset for the indices i of phi
   // (stride 1, offset 0: phi itself; stride A, offset a: φ(s, a) in the interleaved layout).
@@ -39,6 +49,15 @@ class TracedWeights {
   // flushes, reads and adds. Call between decay() and settle().
   Real add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c, Real* w_dot);
   Real dot(const SparseVector& phi, Index stride, Index offset) const;  // θᵀφ, exact, without flushing
+  // Starts loading what dot(phi, 1, 0) will read (θ_i and the trace slot of each index i),
+  // so that its cache misses overlap the work done before it.
+  void prefetch(const SparseVector& phi) const noexcept {
+    const Index* idx = phi.indices();
+    for (std::size_t k = 0; k < phi.size(); ++k) {
+      __builtin_prefetch(theta_.data() + idx[k]);
+      e_.prefetch(idx[k]);
+    }
+  }
   void add_theta_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;  // θ += c·φ
   void add_w_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;      // w += c·φ
   Real theta_at(Index i) const noexcept {        // exact θ_i without flushing
@@ -72,6 +91,37 @@ class TracedWeights {
     void rescaled(Real factor) noexcept;
     void cleared() noexcept;
   };
+  // The part of Listener that LazyTrace::flush_all uses, with the pointers and step sizes
+  // copied in, so that its loop keeps them in registers.
+  struct WeightsOnly {
+    Real* theta;
+    Real* w;  // null without correction
+    double alpha_theta, alpha_w;
+    void flush(Index i, double pending) noexcept {
+      theta[i] += static_cast<Real>(alpha_theta * pending);
+      if (w) w[i] += static_cast<Real>(alpha_w * pending);
+    }
+  };
+  // The sums of add_scaled_and_dot's pass (visitors of LazyTrace::add_each, kept by value).
+  struct ThetaSum {
+    const Real* theta;
+    Real theta_phi = 0;  // θᵀφ
+    void operator()(Index i, Real x, StoredChange) noexcept { theta_phi += x * theta[i]; }
+  };
+  struct CorrectedSums {
+    const Real* theta;
+    const Real* w;
+    Real theta_phi = 0, w_phi = 0;       // θᵀφ, wᵀφ
+    double e_dot_w = 0, squares = 0;     // changes of E and Q
+    void operator()(Index i, Real x, StoredChange change) noexcept {
+      theta_phi += x * theta[i];
+      const Real wi = w[i];
+      w_phi += x * wi;
+      const double before = change.before, after = change.after;
+      e_dot_w += (after - before) * wi;
+      squares += after * after - before * before;
+    }
+  };
   void refresh() const;  // applies all pending updates and recomputes E and Q exactly
   // A listener for this object, made per call (not stored) so that copies and moves of a
   // learner stay correct.
@@ -86,6 +136,15 @@ class TracedWeights {
   mutable double e_dot_w_ = 0;       // E = Σ stored_k w_k (true w)
   mutable double stored_squares_ = 0;  // Q = Σ stored_k²
   std::uint64_t steps_ = 0;
+
+ public:
+  // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
 };
 
 inline void TracedWeights::Listener::flush(Index i, double pending) noexcept {
@@ -154,26 +213,15 @@ inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) co
 inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c,
                                               Real* w_dot) {
   Listener l = listener();
-  const Real* theta = theta_.data();
-  const Real* w = w_.data();
-  Real theta_sum = 0, w_sum = 0;
-  double e_dot_w = 0, squares = 0;  // local sums: the loop keeps them in registers
   if (with_correction_) {
-    e_.add_each(phi, stride, offset, c, l, [&](Index i, Real x, StoredChange change) {
-      theta_sum += x * theta[i];
-      const Real wi = w[i];
-      w_sum += x * wi;
-      const double before = change.before, after = change.after;
-      e_dot_w += (after - before) * wi;
-      squares += after * after - before * before;
-    });
-    e_dot_w_ += e_dot_w;
-    stored_squares_ += squares;
-  } else {
-    e_.add_each(phi, stride, offset, c, l, [&](Index i, Real x, StoredChange) { theta_sum += x * theta[i]; });
+    const CorrectedSums sums = e_.add_each(phi, stride, offset, c, l, CorrectedSums{theta_.data(), w_.data()});
+    e_dot_w_ += sums.e_dot_w;
+    stored_squares_ += sums.squares;
+    if (w_dot) *w_dot = sums.w_phi;
+    return sums.theta_phi;
   }
-  if (w_dot) *w_dot = w_sum;
-  return theta_sum;
+  if (w_dot) *w_dot = 0;
+  return e_.add_each(phi, stride, offset, c, l, ThetaSum{theta_.data()}).theta_phi;
 }
 
 inline Real TracedWeights::dot(const SparseVector& phi, Index stride, Index offset) const {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/horde/state_archive.h"
 #include "core/learners/checks.h"
 
 namespace horde {
@@ -55,7 +56,10 @@ Real Rupee::update(Real delta, const SparseVector& phi, const LazyTrace& e) {
     msg << "Rupee::update: trace memory = " << e.memory() << ": expected " << memory_;
     throw InvalidParameter(msg.str());
   }
-  const double h_phi = phi.dot(h_.data());  // h before this step
+  return update_entries(delta, phi, [&](auto&& f) { e.for_each(f); });
+}
+
+double Rupee::begin_step() {
   // d̄ = (1−β)d̄ + βδe with τ = (1−β₀)τ + β₀, β = β₀/τ; stored as κ·D.
   tau_ = (1 - beta0_) * tau_ + beta0_;
   const double beta = beta0_ / tau_;
@@ -67,19 +71,11 @@ Real Rupee::update(Real delta, const SparseVector& phi, const LazyTrace& e) {
   } else if (kappa_ < kSmallestScale) {
     refresh();
   }
-  const double d_step = beta * delta / kappa_;   // D_i += d_step·e_i
-  const double h_step = alpha_h_ * delta;         // h_i += h_step·e_i
-  const double h_cut = -alpha_h_ * h_phi;         // h_i += h_cut·φ_i
-  // P = Σ h_i D_i follows every change: (h + Δh)(D + ΔD) − hD = hΔD + Δh(D + ΔD).
-  double p = product_;
-  e.for_each([&](Index i, Real ei) {
-    const Real dd = static_cast<Real>(d_step * ei);
-    d_[i] += dd;
-    p += static_cast<double>(h_[i]) * dd;
-    const Real dh = static_cast<Real>(h_step * ei);
-    h_[i] += dh;
-    p += static_cast<double>(dh) * d_[i];
-  });
+  return beta / kappa_;
+}
+
+Real Rupee::end_step(const SparseVector& phi, double h_phi, double p) {
+  const double h_cut = -alpha_h_ * h_phi;  // h_i += h_cut·φ_i
   for (std::size_t k = 0; k < phi.size(); ++k) {
     const Index i = phi.index(k);
     const Real dh = static_cast<Real>(h_cut * phi.value(k));
@@ -91,5 +87,20 @@ Real Rupee::update(Real delta, const SparseVector& phi, const LazyTrace& e) {
   value_ = static_cast<Real>(std::sqrt(std::abs(kappa_ * product_)));
   return value_;
 }
+
+template <class Self, class Archive>
+void Rupee::fields(Self& self, Archive& a) {
+  a.sparse(self.h_);  // zero outside the features the demon has seen
+  a.sparse(self.d_);
+  a.io(self.kappa_);
+  a.io(self.product_);
+  a.io(self.tau_);
+  a.io(self.value_);
+  a.io(self.steps_);
+}
+
+void Rupee::save(StateWriter& out) const { fields(*this, out); }
+
+void Rupee::load(StateReader& in) { fields(*this, in); }
 
 }  // namespace horde

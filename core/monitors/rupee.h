@@ -16,6 +16,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 struct RupeeParams {
   Index memory = 0;                        // size of the demon's weight vector (>= 1)
   Real alpha = 0;                          // the demon's step size α (> 0): sets the defaults
@@ -31,6 +34,11 @@ class Rupee {
   // One step with the demon's δ, its features φ_t (in weight space: φ(S,A) for action values)
   // and its trace e_t after the update; returns RUPEE. InvalidParameter if e's memory differs.
   Real update(Real delta, const SparseVector& phi, const LazyTrace& e);
+  // The same step for a trace given as a visitor: for_each_entry(f) calls f(i, e_i) for every
+  // stored entry, indices below memory() (a bank's shared trace column, for instance).
+  template <class ForEachEntry>
+  Real update_entries(Real delta, const SparseVector& phi, ForEachEntry&& for_each_entry);
+  Index memory() const noexcept { return memory_; }       // size of h and d̄
   void reset() noexcept;                                // h = d̄ = 0, τ = 0 (a new run)
 
   Real value() const noexcept { return value_; }          // RUPEE after the last update
@@ -38,9 +46,15 @@ class Rupee {
   Real beta0() const noexcept { return beta0_; }          // β₀ in use
   Real h_at(Index i) const noexcept { return h_[i]; }     // h_i (for tests)
   Real dbar_at(Index i) const noexcept { return kappa_ * d_[i]; }  // d̄_i (for tests)
+  void save(StateWriter& out) const;  // h, d̄ and the running scalars (checkpoints)
+  void load(StateReader& in);         // restores what save() wrote
 
  private:
   void refresh() noexcept;  // D *= κ, κ = 1, P = Σ h_i D_i exactly
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
+  double begin_step();  // τ, β, κ of this step; returns β/κ (D_i += that·δ·e_i)
+  Real end_step(const SparseVector& phi, double h_phi, double p);  // h's φ correction, P, RUPEE
 
   Index memory_;
   Real alpha_h_;
@@ -54,5 +68,23 @@ class Rupee {
   Real value_ = 0;        // RUPEE
   std::uint64_t steps_ = 0;
 };
+
+template <class ForEachEntry>
+Real Rupee::update_entries(Real delta, const SparseVector& phi, ForEachEntry&& for_each_entry) {
+  const double h_phi = phi.dot(h_.data());  // h before this step
+  const double d_step = begin_step() * delta;  // D_i += d_step·e_i
+  const double h_step = alpha_h_ * delta;                // h_i += h_step·e_i
+  // P = Σ h_i D_i follows every change: (h + Δh)(D + ΔD) − hD = hΔD + Δh(D + ΔD).
+  double p = product_;
+  for_each_entry([&](Index i, Real ei) {
+    const Real dd = static_cast<Real>(d_step * ei);
+    d_[i] += dd;
+    p += static_cast<double>(h_[i]) * dd;
+    const Real dh = static_cast<Real>(h_step * ei);
+    h_[i] += dh;
+    p += static_cast<double>(dh) * d_[i];
+  });
+  return end_step(phi, h_phi, p);
+}
 
 }  // namespace horde

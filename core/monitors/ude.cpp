@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/horde/state_archive.h"
 #include "core/learners/checks.h"
 
 namespace horde {
@@ -26,5 +27,17 @@ Real Ude::update(Real delta) {
   value_ = static_cast<Real>(std::abs(mean_) / (std::sqrt(var_) + 0.001));
   return value_;
 }
+
+template <class Self, class Archive>
+void Ude::fields(Self& self, Archive& a) {
+  a.io(self.tau_);
+  a.io(self.mean_);
+  a.io(self.var_);
+  a.io(self.value_);
+}
+
+void Ude::save(StateWriter& out) const { fields(*this, out); }
+
+void Ude::load(StateReader& in) { fields(*this, in); }
 
 }  // namespace horde

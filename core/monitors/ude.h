@@ -8,6 +8,9 @@
 
 namespace horde {
 
+class StateReader;  // core/horde/state_archive.h
+class StateWriter;
+
 class Ude {
  public:
   explicit Ude(Real beta);  // InvalidParameter unless β in (0, 1]
@@ -19,8 +22,13 @@ class Ude {
   Real mean() const noexcept { return static_cast<Real>(mean_); }      // exponential mean of δ
   Real variance() const noexcept { return static_cast<Real>(var_); }   // exponential variance of δ
   Real beta() const noexcept { return beta_; }                         // β
+  void save(StateWriter& out) const;  // the running averages (checkpoints)
+  void load(StateReader& in);         // restores what save() wrote
 
  private:
+  template <class Self, class Archive>
+  static void fields(Self& self, Archive& archive);  // the members save() and load() move
+
   Real beta_;
   double tau_ = 0;
   double mean_ = 0;

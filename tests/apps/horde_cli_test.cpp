@@ -188,3 +188,40 @@ TEST_F(HordeCli, SoccerMatchSeriesPrintsWinsDrawsLosses) {
 }
 
 }  // namespace
+
+// A Lua policy's size is known only when it runs: the run stops at its first call, before any
+// step, with the function's location, a failed status and exit 1.
+TEST_F(HordeCli, LuaPolicyWithTheWrongNumberOfActionsFailsTheRun) {
+  const Result r = horde("run " + config("baird.yaml") +
+                         " '~policies.behaviour' '+policies.behaviour={lua: \"function(s) return {0.2, 0.3, 0.5} end\"}'"
+                         " --quiet --out " + at("run"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  const std::string status = read(dir_ / "run/status.json");
+  EXPECT_NE(status.find("\"status\": \"failed\""), std::string::npos) << status;
+  EXPECT_NE(status.find("Lua function at override #2"), std::string::npos) << status;
+  EXPECT_NE(status.find("returned 3 probabilities, expected 2 (one per action)"), std::string::npos) << status;
+  EXPECT_NE(read(dir_ / "run/summary.json").find("\"steps\": 0"), std::string::npos);
+}
+
+// RUPEE is opt-in (two weight-sized vectors per demon): logged when run.log.metrics lists it,
+// refused at check time, with the key's location, when it would not fit in memory.
+TEST_F(HordeCli, RupeeIsLoggedWhenAskedForAndRefusedWhenTooLarge) {
+  const Result r = horde("run " + config("random_walk.yaml") +
+                         " run.steps=20000 '+run.log.metrics=[prediction, rupee]' --quiet --out " + at("run"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string metrics = read(dir_ / "run/metrics.csv");
+  EXPECT_NE(metrics.find("\n10000,v_target,rupee,"), std::string::npos);
+  const double early = std::stod(metrics.substr(metrics.find("\n10000,v_target,rupee,") + 22));
+  const double late = std::stod(metrics.substr(metrics.find("\n20000,v_target,rupee,") + 22));
+  EXPECT_GT(early, 0);
+  EXPECT_LT(late, early);  // learning progress slows as GTD(λ) converges
+  EXPECT_NE(read(dir_ / "run/summary.json").find("\"rupee\": "), std::string::npos);
+
+  const Result big = horde("check " + config("mountain_car.yaml") +
+                           " features.tiles.memory=268435456 '+run.log.metrics=[prediction, rupee]'");
+  EXPECT_EQ(big.status, 2) << big.out;
+  EXPECT_NE(big.out.find("error: run.log.metrics: rupee for 4 demons needs 16384 MiB (two vectors of the weight size "
+                         "per demon), more than 4096 MiB"),
+            std::string::npos)
+      << big.out;
+}

@@ -1,11 +1,7 @@
 // Baird's counterexample (Sutton & Barto 2nd ed., §11.2, §11.7, §11.8; ALGORITHMS.md, "Checks
 // with known outcomes"): off-policy semi-gradient TD(0) diverges, TDC / GTD(0) stays bounded
 // and drives the projected Bellman error to 0, emphatic TD in expectation converges.
-//
-// The errors are computed exactly from the model: target π = always solid, so every state
-// moves to the lower state 6 and the Bellman error is δ̄(s) = γ v(6) − v(s) (r = 0); the
-// weighting is the behaviour's state distribution, uniform over the 7 states; the projection
-// is Π = Φ (ΦᵀDΦ)⁺ ΦᵀD. The value error is against v_π = 0.
+// The errors are computed exactly from the model (tests/core/baird_model.h).
 #include "core/environments/baird_counterexample.h"
 
 #include <gtest/gtest.h>
@@ -17,55 +13,12 @@
 
 #include "core/learners/gtd_lambda.h"
 #include "core/rng.h"
+#include "tests/core/baird_model.h"
 
 namespace horde {
 namespace {
 
-using Baird = BairdCounterexample;
-constexpr double kGamma = 0.99;
-
-Eigen::MatrixXd features() {
-  Eigen::MatrixXd Phi(Baird::kStates, Baird::kFeatures);
-  for (std::size_t s = 0; s < Baird::kStates; ++s)
-    for (std::size_t k = 0; k < Baird::kFeatures; ++k) Phi(s, k) = Baird::feature(s, k);
-  return Phi;
-}
-
-Eigen::VectorXd behaviour_distribution() { return Eigen::VectorXd::Constant(Baird::kStates, 1.0 / Baird::kStates); }
-
-// P_π: under the target every state moves to the lower state.
-Eigen::MatrixXd target_transitions() {
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Baird::kStates, Baird::kStates);
-  P.col(Baird::kStates - 1).setOnes();
-  return P;
-}
-
-Eigen::VectorXd initial_weights() {
-  Eigen::VectorXd w(8);
-  w << 1, 1, 1, 1, 1, 1, 10, 1;
-  return w;
-}
-
-Eigen::VectorXd bellman_error(const Eigen::VectorXd& w) {
-  const Eigen::VectorXd v = features() * w;
-  return kGamma * target_transitions() * v - v;
-}
-
-// Mean squared projected Bellman error ‖Π δ̄‖²_D.
-double projected_bellman_error(const Eigen::VectorXd& w) {
-  const Eigen::MatrixXd Phi = features();
-  const Eigen::MatrixXd D = behaviour_distribution().asDiagonal();
-  const Eigen::MatrixXd gram = Phi.transpose() * D * Phi;
-  const Eigen::MatrixXd projection = Phi * gram.completeOrthogonalDecomposition().pseudoInverse() * Phi.transpose() * D;
-  const Eigen::VectorXd projected = projection * bellman_error(w);
-  return projected.dot(D * projected);
-}
-
-// Mean squared value error ‖v_w − v_π‖²_D, v_π = 0.
-double value_error(const Eigen::VectorXd& w) {
-  const Eigen::VectorXd v = features() * w;
-  return v.dot(behaviour_distribution().asDiagonal() * v);
-}
+using namespace baird_model;
 
 Eigen::VectorXd as_eigen(std::span<const Real> w) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(w.size()));

@@ -11,6 +11,7 @@
 
 #include "core/environments/mountain_car.h"
 #include "core/environments/random_walk.h"
+#include "core/learners/gq_lambda.h"
 #include "core/learners/gtd_lambda.h"
 #include "core/learners/td_lambda.h"
 
@@ -107,6 +108,80 @@ TEST(Horde, BankedDemonsMatchReferenceLearnersOnTheSameStream) {
   middle.push(3);
   EXPECT_GT(half.predict(middle), 0.6);
   EXPECT_NEAR(td.predict(middle), 0.5, 0.1);
+}
+
+// RUPEE through the runtime (banks' shared trace columns, a solo GQ demon's φ(S,A)) equals
+// the reference monitor fed the reference learners' δ, φ and traces.
+TEST(Horde, RupeeOfEveryDemonMatchesTheReferenceMonitor) {
+  HordeBlueprint b = random_walk_blueprint();
+  DemonDecl q = prediction("gq_half", LearnerKind::gq, "target", "half", 0.05);
+  q.alpha_w = 0.01;
+  b.demons.push_back(q);
+  RandomWalk env;
+  HordeModel model(b, env.signals(), env.num_actions());
+  for (std::size_t threads : {1, 2}) {
+    Horde horde(model, env, 42, threads);
+    horde.monitor_rupee();
+    horde.start();
+    const TraceParams trace{1000, 0, TraceKind::accumulating};
+    GTDLambda half({7, 0.05, 0.01, trace});
+    TDLambda td({7, 0.05, trace});
+    GQLambda gq({7, 2, 0.05, 0.01, trace});
+    Rupee half_rupee({7, 0.05, {}, {}, 100000}), td_rupee({7, 0.05, {}, {}, 100000}), gq_rupee({14, 0.05, {}, {}, 100000});
+    SparseVector phi(1), next(1), phi_sa(1);
+    const Real target_prob[2] = {0.3, 0.7};
+    Real first = 0;
+    for (int t = 0; t < 3000; ++t) {
+      phi.clear();
+      phi.push(static_cast<Index>(horde.signals()[0]));
+      const Index a = horde.action();
+      horde.step();
+      const TimeStep& ts = horde.last_step();
+      next.clear();
+      next.push(static_cast<Index>(horde.arrived_signals()[0]));
+      Transition tr;
+      tr.rho = target_prob[a] / 0.5;
+      tr.reward = ts.reward;
+      tr.gamma_next = ts.terminal() ? 0 : 1;
+      tr.lambda = tr.lambda_next = 0.5;
+      Transition on = tr;
+      on.rho = 1;
+      const Real half_delta = half.update(phi, next, tr), td_delta = td.update(phi, next, on);
+      const Real gq_delta = gq.update(phi, a, target_prob, next, tr);
+      phi_sa.clear();
+      phi_sa.push(phi.index(0) * 2 + a);
+      ASSERT_NEAR(horde.report(4).delta, gq_delta, 1e-9) << "step " << t;
+      ASSERT_NEAR(horde.report(0).rupee, half_rupee.update(half_delta, phi, half.trace()), 1e-9) << "step " << t;
+      ASSERT_NEAR(horde.report(3).rupee, td_rupee.update(td_delta, phi, td.trace()), 1e-9) << "step " << t;
+      ASSERT_NEAR(horde.report(4).rupee, gq_rupee.update(gq_delta, phi_sa, gq.trace()), 1e-9) << "step " << t;
+      if (t == 100) first = horde.report(0).rupee;
+      if (ts.last()) {
+        half.start_episode();
+        td.start_episode();
+        gq.start_episode();
+      }
+    }
+    EXPECT_LT(horde.report(0).rupee, first / 2) << "RUPEE falls as GTD learns";
+  }
+}
+
+TEST(Horde, RupeeRefusesWhatWouldNotFitInMemory) {
+  RandomWalk env;
+  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  Horde horde(model, env, 1);
+  EXPECT_EQ(Horde::rupee_bytes(model), 4 * 2 * sizeof(Real) * 7);  // 4 demons, h and d̄ of 7 weights each
+  try {
+    horde.monitor_rupee(Horde::rupee_bytes(model) - 1);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "RUPEE for 4 demons needs " + std::to_string(Horde::rupee_bytes(model)) +
+                                         " bytes (two vectors of the weight size per demon), more than " +
+                                         std::to_string(Horde::rupee_bytes(model) - 1) +
+                                         ": leave rupee out of run.log.metrics");
+  }
+  EXPECT_FALSE(horde.monitors_rupee());
+  horde.monitor_rupee(Horde::rupee_bytes(model));
+  EXPECT_TRUE(horde.monitors_rupee());
 }
 
 TEST(Horde, ResultsAreBitIdenticalForAnyThreadCount) {

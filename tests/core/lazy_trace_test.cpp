@@ -171,6 +171,95 @@ TEST(LazyTrace, MatchesSparseTraceBitForBitOnTiedBursts) {
   EXPECT_GT(compare_dyadic_bursts(TraceKind::accumulating, 200, 0, 7), 1000u);
 }
 
+// Actor-sized steps (12 actions × up to 100 features, far above the cap) whose values lie in
+// one histogram bin: with `distinct` = 12 values the cut bin is split by counting magnitudes,
+// with 60 it has too many distinct magnitudes and falls back to the digit refinement. Values
+// 1 + j/1024 and dyadic factors keep both implementations exact (double), so they agree bit
+// for bit, ties by index included.
+std::uint64_t compare_tie_clusters(Index distinct, std::uint64_t seed) {
+  constexpr Index kStates = 400, kActions = 12;
+  constexpr std::size_t kCap = 300;
+  SparseTrace reference(kStates * kActions, kCap, 0);
+  LazyTrace lazy(kStates * kActions, params(kCap, 0));
+  Rng rng(seed);
+  const Real factors[] = {0.5, 0.25, 1, 0.125, 0.5, 0};
+  SparseVector phi(100 * kActions);
+  std::vector<bool> used(kStates);
+  for (int t = 0; t < 150; ++t) {
+    phi.clear();
+    used.assign(kStates, false);
+    const Index features = static_cast<Index>(40 + rng.below(60));
+    for (Index f = 0; f < features; ++f) {
+      const Index state = static_cast<Index>(rng.below(kStates));
+      if (used[state]) continue;
+      used[state] = true;
+      for (Index a = 0; a < kActions; ++a) {
+        const Real magnitude = 1 + static_cast<Real>(rng.below(distinct)) / 1024;
+        phi.push(state * kActions + a, rng.bernoulli(0.5) ? magnitude : -magnitude);
+      }
+    }
+    const Real factor = factors[rng.below(6)];
+    reference.scale_and_add(factor, phi, 1);
+    lazy.decay(factor);
+    lazy.add(phi, 1);
+    lazy.settle();
+    if (lazy.size() != reference.size()) {
+      ADD_FAILURE() << "step " << t << ": size " << lazy.size() << " != " << reference.size();
+      return 0;
+    }
+    for (Index i = 0; i < kStates * kActions; ++i) {
+      if (lazy.value_at(i) != reference.value_at(i)) {
+        ADD_FAILURE() << "step " << t << " index " << i << ": " << lazy.value_at(i) << " != " << reference.value_at(i);
+        return 0;
+      }
+    }
+  }
+  EXPECT_EQ(lazy.evictions(), reference.evictions());
+  return lazy.evictions();
+}
+
+TEST(LazyTrace, MatchesSparseTraceOnActorSizedTieClusters) {
+  EXPECT_GT(compare_tie_clusters(12, 8), 50000u);  // few distinct magnitudes in the cut bin
+  EXPECT_GT(compare_tie_clusters(60, 9), 50000u);  // too many: digit refinement
+}
+
+// Records what a LazyTrace asks its learner to apply.
+struct RecordingListener {
+  std::vector<std::pair<Index, double>> flushes;
+  void flush(Index i, double pending) { flushes.emplace_back(i, pending); }
+  void dropped(Index, Real) {}
+  void rescaled(Real) {}
+  void cleared() {}
+};
+
+TEST(LazyTrace, FlushAllAppliesEachPendingUpdateOnce) {
+  LazyTrace e(10, params(100, 0));
+  RecordingListener l;
+  e.decay(0.5, l);
+  e.add(3, 2.0, l);
+  e.add(7, -1.0, l);
+  e.settle(l);
+  e.accumulate(0.25);  // pending_i = e_i · 0.25
+  e.flush_all(l);
+  ASSERT_EQ(l.flushes.size(), 2u);
+  EXPECT_DOUBLE_EQ(l.flushes[0].second + l.flushes[1].second, (2.0 - 1.0) * 0.25);
+  l.flushes.clear();
+  e.flush(3, l);  // nothing left to apply, row or entry
+  e.flush_row(0, 10, l);
+  e.flush_row<4>(4, l);
+  EXPECT_TRUE(l.flushes.empty());
+  EXPECT_EQ(e.pending(3), 0.0);
+  e.accumulate(0.5);  // new pending updates after the flush
+  e.flush(3, l);
+  ASSERT_EQ(l.flushes.size(), 1u);
+  EXPECT_EQ(l.flushes[0].first, 3u);
+  EXPECT_DOUBLE_EQ(l.flushes[0].second, 2.0 * 0.5);
+  e.flush_row<4>(4, l);  // index 7
+  ASSERT_EQ(l.flushes.size(), 2u);
+  EXPECT_EQ(l.flushes[1].first, 7u);
+  EXPECT_DOUBLE_EQ(l.flushes[1].second, -1.0 * 0.5);
+}
+
 TEST(LazyTrace, RenormalisesALongDecayWithoutLosingValues) {
   LazyTrace e(10, params(100, 0));
   step(e, 1, features({{1, 1}}), 1.0);

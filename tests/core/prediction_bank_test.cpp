@@ -7,10 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "core/check.h"
+#include "core/learners/greedy_gq.h"
+#include "core/policies/epsilon_greedy_policy.h"
 #include "tests/core/bank_comparison.h"
 
 namespace horde {
@@ -97,6 +101,105 @@ TEST(PredictionBank, ThreadCountsGiveIdenticalBits) {
         ASSERT_EQ(one.weight(i, d), two.weight(i, d));
         ASSERT_EQ(one.correction_weight(i, d), two.correction_weight(i, d));
       }
+  }
+}
+
+TEST(PredictionBank, CacheBlocksMatchReference) {
+  // 160 lazy demons updated in cache blocks of kMinBlock = 128 (block_bytes = 1): one thread
+  // splits [0, 160) into [0, 128) inside column 0 and [128, 160) across columns 0, 1 and 2;
+  // two threads' ranges end inside blocks. Every demon's numbers are its reference learner's.
+  static_assert(PredictionBank::kMinBlock < 130, "the blocks must split the first column");
+  for (PredictionKind kind : {PredictionKind::td, PredictionKind::gtd})
+    for (std::size_t threads : {1, 2})
+      compare({kind, {130, 20, 10}, TraceParams{20, 1e-3, TraceKind::accumulating}, BankUpdate::lazy, threads, "blocks",
+               1},
+              100, 151, false, kTolerance);
+}
+
+TEST(PredictionBank, RoleMixMatchesReferenceOnAnyThreadCount) {
+  // W3 of bench/banks_bench.cpp in small: a Greedy-GQ(λ) control demon over 12 actions acts
+  // ε-greedily, and 12 trace columns of 11 GTD(λ) demons predict about "always take action
+  // k": ρ_k = [A = k]/π_b(A|S), so every step cuts 11 of the 12 column traces. As in the Horde
+  // runtime, the control demon's update runs on the pool beside the bank's demon ranges (and
+  // blocks of 128 demons, block_bytes = 1). With 1, 2 and 3 threads every δ of the bank and
+  // the control demon are the same bits, and the bank's δ match per-demon reference GTD(λ).
+  constexpr Index kActions = 12;
+  constexpr std::size_t kPer = 11, D = kActions * kPer;
+  const TraceParams trace{40, 1e-4, TraceKind::accumulating};
+  struct Run {
+    std::vector<Real> deltas, control;  // every step's bank δ (D per step) and control δ
+    double largest = 0;                 // largest |bank δ − reference δ|
+  };
+  auto run = [&](std::size_t threads, bool with_reference) {
+    PredictionBankParams p;
+    p.kind = PredictionKind::gtd;
+    p.memory = kMemory;
+    p.column_sizes.assign(kActions, kPer);
+    for (std::size_t d = 0; d < D; ++d) {
+      p.alpha.push_back(0.02 + 0.0005 * static_cast<double>(d % kPer));
+      p.alpha_w.push_back(0.002 * static_cast<double>(d % 3));
+    }
+    p.trace = trace;
+    p.block_bytes = 1;
+    PredictionBank bank(p);
+    std::vector<std::unique_ptr<Reference>> refs;
+    if (with_reference)
+      for (std::size_t d = 0; d < D; ++d) refs.push_back(make_reference(p.kind, p.alpha[d], p.alpha_w[d], trace));
+    GreedyGQ control({static_cast<Index>(kMemory), kActions, 0.05, 0.005, trace});
+    const EpsilonGreedyPolicy behaviour(kActions, 0.3);
+    ThreadPool pool(threads);
+    DriftingFeatures features(3, false);
+    Rng rng(11);
+    SparseVector phi(kActive + 1);
+    std::vector<Real> q(kActions), probs(kActions), reward(D), z(D, 0);
+    std::vector<ColumnStep> cols(kActions);
+    Run out;
+    for (int t = 0; t < 400; ++t) {
+      const bool terminal = t % 100 == 99;
+      phi.copy_from(features.current());
+      features.advance();
+      const SparseVector& next = features.current();
+      control.action_values(phi, q);
+      const Index a = behaviour.sample(q, probs, rng);
+      for (Index k = 0; k < kActions; ++k) {
+        cols[k] = ColumnStep{k == a ? 1 / probs[a] : Real(0), 1, 0.8, 0.8, terminal ? Real(0) : Real(0.8), 0.8};
+      }
+      for (std::size_t d = 0; d < D; ++d) reward[d] = static_cast<Real>(std::sin(0.1 * t + static_cast<double>(d)));
+      const Transition tr{1, 1, 0.8, 0.8, static_cast<Real>(std::cos(0.2 * t)), 0, terminal ? Real(0) : Real(0.8), 0.8};
+      Real control_delta = 0;
+      bank.update_trace(phi, cols.data());
+      const std::size_t parts = 2 * threads;  // bank ranges; task `parts` is the control demon
+      pool.run(parts + 1, [&](std::size_t task) {
+        if (task == parts) {
+          control_delta = control.update(phi, a, probs[a], next, tr);
+        } else {
+          bank.update_demons(D * task / parts, D * (task + 1) / parts, phi, next, cols.data(), reward.data(), z.data());
+        }
+      });
+      out.control.push_back(control_delta);
+      out.deltas.insert(out.deltas.end(), bank.last_delta().begin(), bank.last_delta().end());
+      for (std::size_t d = 0; d < refs.size(); ++d) {
+        const ColumnStep& s = cols[bank.column_of(d)];
+        const Real expected = refs[d]->update(phi, next, {s.rho, 1, 0.8, 0.8, reward[d], 0, s.gamma_next, 0.8});
+        out.largest = std::max(out.largest, std::abs(double(bank.last_delta()[d] - expected)) / (1 + std::abs(expected)));
+      }
+      if (terminal) {
+        bank.start_episode();
+        control.start_episode();
+        for (auto& r : refs) r->start_episode();
+      }
+    }
+    return out;
+  };
+  const Run one = run(1, true);
+  EXPECT_LT(one.largest, kTolerance);
+  double moved = 0;
+  for (Real d : one.deltas) moved += std::abs(d);
+  EXPECT_GT(moved, 1.0);  // the comparison means something only if the demons learn
+  for (std::size_t threads : {2, 3}) {
+    const Run other = run(threads, false);
+    ASSERT_EQ(other.deltas, one.deltas) << threads << " threads";
+    ASSERT_EQ(other.control, one.control) << threads << " threads";
   }
 }
 

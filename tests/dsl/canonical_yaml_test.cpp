@@ -89,11 +89,11 @@ TEST(CanonicalYaml, ResolvedConfigIsCompleteAndInSchemaOrder) {
             "    metrics:\n"
             "      - prediction\n"
             "      - td_error\n"
-            "      - rupee\n"
             "      - ude\n"
             "  record:\n"
             "    folder: runs\n"
-            "    trajectory: false\n");
+            "    trajectory: false\n"
+            "  checkpoint_every: 0\n");
 }
 
 TEST(CanonicalYaml, PrintLoadPrintIsTheIdentity) {

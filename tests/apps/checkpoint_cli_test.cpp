@@ -1,0 +1,248 @@
+// `horde run --resume` end to end: a run interrupted by SIGINT (or killed outright) after a
+// checkpoint, then resumed, ends with the same metrics.csv and summary.json (timings aside)
+// as the same run left alone; resuming a finished run, a folder without a checkpoint, or a
+// damaged checkpoint fails with a clear message and leaves the folder as it was.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Result horde(const std::string& args) {
+  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+std::string config(const std::string& name) { return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name; }
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary | std::ios::trunc) << text; }
+
+// summary.json without its timing fields.
+std::string untimed(const std::string& summary) {
+  return std::regex_replace(summary, std::regex("\"(seconds|steps_per_second)\": [^,\n]*"), "");
+}
+
+// Every file of a folder with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read(e.path());
+  return files;
+}
+
+// Starts `horde run CONFIG ARGS...` in the background, waits until its first checkpoint is on
+// disk, sends `signal` and waits for it to end; returns its exit status (-signal if killed).
+int run_and_stop(const std::string& config_path, const std::vector<std::string>& args, const fs::path& out,
+                 int signal) {
+  std::vector<std::string> argv = {HORDE_BINARY, "run", config_path, "--quiet", "--out", out.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> raw;
+    for (auto& a : argv) raw.push_back(a.data());
+    raw.push_back(nullptr);
+    execv(raw[0], raw.data());
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!fs::exists(out / "checkpoint/state.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  kill(pid, signal);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw);
+}
+
+// A fresh temporary folder per test.
+class Resume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("horde_resume_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path at(const std::string& name) const { return dir_ / name; }
+  // Runs CONFIG to the end in folder `name`.
+  void run_through(const std::string& config_path, const std::string& args, const std::string& name) {
+    const Result r = horde("run " + config_path + " " + args + " --quiet --out " + at(name).string());
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  // Expects folder b to hold the same results as folder a.
+  void expect_same_results(const std::string& a, const std::string& b) {
+    EXPECT_EQ(read(at(a) / "metrics.csv"), read(at(b) / "metrics.csv"));
+    EXPECT_EQ(untimed(read(at(a) / "summary.json")), untimed(read(at(b) / "summary.json")));
+    EXPECT_NE(read(at(b) / "status.json").find("\"status\": \"done\""), std::string::npos) << read(at(b) / "status.json");
+  }
+  fs::path dir_;
+};
+
+// Mountain Car with its Greedy-GQ controller (ε-greedy: the behaviour's random stream matters),
+// a GQ, a TD and a GTD-free horde; 100 episodes take ~30000 steps.
+const std::vector<std::string> kCarArgs = {"run.checkpoint_every=4000", "run.log.interval=500"};
+
+TEST_F(Resume, InterruptedRunResumesToTheSameResults) {
+  run_through(config("mountain_car.yaml"), "run.checkpoint_every=4000 run.log.interval=500", "straight");
+  ASSERT_EQ(run_and_stop(config("mountain_car.yaml"), kCarArgs, at("stopped"), SIGINT), 1);
+  const std::string status = read(at("stopped") / "status.json");
+  ASSERT_NE(status.find("\"status\": \"failed\""), std::string::npos)
+      << "the run ended before it could be interrupted (a very slow machine?): " << status;
+  EXPECT_NE(status.find("resume with: horde run --resume " + at("stopped").string()), std::string::npos) << status;
+  std::smatch m;  // the interrupt wrote its own checkpoint, at the step it stopped
+  ASSERT_TRUE(std::regex_search(status, m, std::regex("interrupted \\(SIGINT/SIGTERM\\) at step (\\d+)"))) << status;
+  EXPECT_NE(status.find("\"checkpoint_step\": " + m[1].str() + "\n"), std::string::npos) << status;
+
+  const Result r = horde("run --resume " + at("stopped").string() + " --quiet --threads 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("run done: "), std::string::npos) << r.out;
+  expect_same_results("straight", "stopped");
+}
+
+TEST_F(Resume, KilledRunResumesFromItsLastCheckpoint) {
+  // SIGKILL: no last checkpoint, status still "running", metrics written past the checkpoint.
+  run_through(config("mountain_car.yaml"), "run.checkpoint_every=4000 run.log.interval=500", "straight");
+  ASSERT_EQ(run_and_stop(config("mountain_car.yaml"), kCarArgs, at("killed"), SIGKILL), -SIGKILL);
+  ASSERT_NE(read(at("killed") / "status.json").find("\"status\": \"running\""), std::string::npos);
+  const Result r = horde("run --resume " + at("killed").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_same_results("straight", "killed");
+}
+
+TEST_F(Resume, LuaConfigResumesFromTheRecordedFiles) {
+  // A Lua config's config.yaml cannot be read back: the resumed run reloads the recorded Lua
+  // file and overrides and checks that they still resolve to config.yaml. A crash after the
+  // checkpoint at step 1400 is what the copied folder with status "running" stands for.
+  const std::string args = "run.steps=2000 run.checkpoint_every=700 run.log.interval=300";
+  run_through(config("nexting.lua"), args, "straight");
+  EXPECT_NE(read(at("straight") / "status.json").find("\"checkpoint_step\": 1400"), std::string::npos);
+  fs::copy(at("straight"), at("crashed"), fs::copy_options::recursive);
+  write(at("crashed") / "status.json", "{\"status\": \"running\", \"reason\": \"\", \"steps\": 1700}\n");
+  write(at("crashed") / "summary.json", "");
+  const Result r = horde("run --resume " + at("crashed").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_same_results("straight", "crashed");
+}
+
+TEST_F(Resume, RecordingAndReplayResume) {
+  // A run that records its experience continues the recording; a replay continues from its
+  // file position. Both as if they had crashed after their last checkpoint.
+  run_through(config("mountain_car.yaml"), "run.episodes=10 run.record.trajectory=true run.checkpoint_every=1000",
+              "online");
+  fs::copy(at("online"), at("online_crashed"), fs::copy_options::recursive);
+  write(at("online_crashed") / "status.json", "{\"status\": \"running\"}\n");
+  Result r = horde("run --resume " + at("online_crashed").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_same_results("online", "online_crashed");
+  EXPECT_EQ(read(at("online") / "experience.hxp"), read(at("online_crashed") / "experience.hxp"));
+
+  write(at("replay.yaml"), "include: [" + config("mountain_car.yaml") + "]\n" +
+                               "environment: {type: replay, file: " + (at("online") / "experience.hxp").string() +
+                               "}\nrun: {episodes: 10, steps: 0, checkpoint_every: 700}\n");
+  run_through(at("replay.yaml").string(), "~environment.step_limit", "offline");
+  fs::copy(at("offline"), at("offline_crashed"), fs::copy_options::recursive);
+  write(at("offline_crashed") / "status.json", "{\"status\": \"running\"}\n");
+  r = horde("run --resume " + at("offline_crashed").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_same_results("offline", "offline_crashed");
+}
+
+TEST_F(Resume, BadResumesFailClearlyAndTouchNothing) {
+  run_through(config("random_walk.yaml"), "run.steps=3000 run.checkpoint_every=1000", "done");
+  {  // a finished run
+    const auto before = snapshot(at("done"));
+    const Result r = horde("run --resume " + at("done").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find(at("done").string() + ": the run is done; there is nothing to resume"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(snapshot(at("done")), before);
+  }
+  // The same run as if it had crashed at step 2500, with a damaged checkpoint.
+  fs::copy(at("done"), at("truncated"), fs::copy_options::recursive);
+  write(at("truncated") / "status.json", "{\"status\": \"running\", \"reason\": \"\", \"steps\": 2500}\n");
+  const fs::path file = at("truncated") / "checkpoint/state.bin";
+  const std::string bytes = read(file);
+  write(file, bytes.substr(0, 100));
+  {
+    const auto before = snapshot(at("truncated"));
+    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find(file.string() + ": truncated at byte 100 (the header says " + std::to_string(bytes.size()) +
+                         " bytes)"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(snapshot(at("truncated")), before);
+  }
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  write(file, flipped);
+  {
+    const auto before = snapshot(at("truncated"));
+    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find(file.string() + ": checksum mismatch: the checkpoint is corrupted"), std::string::npos) << r.out;
+    EXPECT_EQ(snapshot(at("truncated")), before);
+  }
+  fs::remove_all(at("truncated") / "checkpoint");
+  {
+    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find(at("truncated").string() + ": no checkpoint to resume from"), std::string::npos) << r.out;
+  }
+  {
+    const Result r = horde("run --resume " + at("nowhere").string() + " --quiet");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.out.find(at("nowhere").string() + ": no such run folder to resume"), std::string::npos) << r.out;
+  }
+}
+
+TEST_F(Resume, ResumeTakesNoConfigAndNoOverrides) {
+  Result r = horde("run --resume " + at("x").string() + " run.steps=10");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("run --resume DIR: overrides are not allowed (the run continues with the config recorded in "
+                       "DIR), got 'run.steps=10'"),
+            std::string::npos)
+      << r.out;
+  r = horde("run " + config("random_walk.yaml") + " --resume " + at("x").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("run --resume DIR: expected no CONFIG"), std::string::npos) << r.out;
+  r = horde("run " + config("random_walk.yaml") + " run.checkpoint_every=-1 --quiet --out " + at("bad").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("run.checkpoint_every"), std::string::npos) << r.out;
+}
+
+}  // namespace
