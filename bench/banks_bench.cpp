@@ -207,8 +207,7 @@ Workload w2(std::size_t n) {
 
 TraceParams paper_trace() { return TraceParams{2000, Real(1e-8), TraceKind::accumulating}; }
 
-void run_bank(benchmark::State& state, const Workload& w, BankUpdate update,
-              std::size_t block_bytes = PredictionBankParams{}.block_bytes) {
+void run_bank(benchmark::State& state, const Workload& w, BankUpdate update) {
   const std::size_t threads = static_cast<std::size_t>(state.range(1));
   const bench::FeatureStream& fs = *w.features;
   PredictionBankParams p;
@@ -220,7 +219,6 @@ void run_bank(benchmark::State& state, const Workload& w, BankUpdate update,
   p.alpha_w.assign(D, w.alpha_w);
   p.trace = paper_trace();
   p.update = update;
-  p.block_bytes = block_bytes;
   const ResidentGrowth growth;
   PredictionBank bank(p);
   ThreadPool pool(threads);
@@ -283,9 +281,6 @@ void run_reference(benchmark::State& state, const Workload& w, Params params) {
 }
 
 void BM_W1_Bank(benchmark::State& state) { run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy); }
-void BM_W1_BankUnblocked(benchmark::State& state) {  // lazy, without cache blocks
-  run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy, 0);
-}
 void BM_W1_BankEager(benchmark::State& state) {
   run_bank(state, w1(static_cast<std::size_t>(state.range(0))), BankUpdate::eager);
 }
@@ -294,9 +289,6 @@ void BM_W1_Reference(benchmark::State& state) {
   run_reference<GTDLambda>(state, w, GTDLambdaParams{w.features->memory(), w.alpha, w.alpha_w, paper_trace()});
 }
 void BM_W2_Bank(benchmark::State& state) { run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy); }
-void BM_W2_BankUnblocked(benchmark::State& state) {
-  run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::lazy, 0);
-}
 void BM_W2_BankEager(benchmark::State& state) {
   run_bank(state, w2(static_cast<std::size_t>(state.range(0))), BankUpdate::eager);
 }
@@ -519,11 +511,9 @@ void BM_W3_Horde(benchmark::State& state) {
 
 // Args: {demons, threads}.
 BENCHMARK(BM_W1_Bank)->ArgsProduct({{100, 1000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_W1_BankUnblocked)->ArgsProduct({{1000, 8000}, {1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W1_BankEager)->ArgsProduct({{100, 1000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W1_Reference)->ArgsProduct({{100, 1000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_Bank)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_W2_BankUnblocked)->ArgsProduct({{2000, 8000}, {1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_BankEager)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_W2_Reference)->ArgsProduct({{2000, 8000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 // Args: {threads}.

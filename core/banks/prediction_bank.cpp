@@ -16,10 +16,8 @@ namespace {
 // Floats between the starts of two weight rows: D rounded up to a cache line (64 bytes, so
 // that rows start aligned for the vector loops), and up to whole pages when that costs less
 // than 1/16 more (1000 demons: 4096 bytes instead of 4000, so a row is one page, not two).
-constexpr std::size_t kLine = 64 / sizeof(Real);  // floats per cache line
-
 std::size_t row_stride(std::size_t demons) {
-  constexpr std::size_t kPage = 4096 / sizeof(Real);
+  constexpr std::size_t kLine = 64 / sizeof(Real), kPage = 4096 / sizeof(Real);
   const std::size_t lined = (demons + kLine - 1) / kLine * kLine;
   const std::size_t paged = (demons + kPage - 1) / kPage * kPage;
   return lined >= kPage / 2 && (paged - lined) * 16 < paged ? paged : lined;
@@ -212,33 +210,11 @@ void PredictionBank::update_demons(std::size_t d0, std::size_t d1, const SparseV
                                    const SparseVector& phi_next, const ColumnStep* steps, const Real* reward,
                                    const Real* z) {
   if (d0 >= d1) return;
-  if (!lazy()) {
-    eager_demons(d0, d1, phi, phi_next, steps, reward, z);
-    return;
-  }
-  if (params_.block_bytes == 0) {
+  if (lazy()) {
     lazy_demons(d0, d1, phi, phi_next, steps, reward, z);
-    return;
+  } else {
+    eager_demons(d0, d1, phi, phi_next, steps, reward, z);
   }
-  // Demons in cache blocks (see block_demons): a demon's arithmetic does not depend on the
-  // block it is in, so the results are those of one pass over [d0, d1).
-  const std::size_t block = block_demons(phi, phi_next);
-  for (std::size_t b = d0; b < d1;) {
-    const std::size_t e = std::min(d1, (b + block) / kLine * kLine);  // > b: block >= kLine
-    lazy_demons(b, e, phi, phi_next, steps, reward, z);
-    b = e;
-  }
-}
-
-std::size_t PredictionBank::block_demons(const SparseVector& phi, const SparseVector& phi_next) const noexcept {
-  // A lazy step visits some rows more than once (synced, then corrected; read for vᵀφ', then
-  // corrected): a block's slices of the step's rows (the reported ones, φ, φ' and the live
-  // pending sums) are kept within block_bytes so that the later visits find them in L2. (An
-  // eager step is not blocked: its pass over the whole trace would repeat per block.)
-  const std::size_t rows = trace_.changes().size() + live_slots_.size() + phi.size() + phi_next.size();
-  const std::size_t per_demon = rows * sizeof(Real) * (gtd() ? 2 : 1);
-  const std::size_t fit = params_.block_bytes / std::max<std::size_t>(per_demon, 1) / kLine * kLine;
-  return std::max(fit, kMinBlock);
 }
 
 void PredictionBank::eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi,

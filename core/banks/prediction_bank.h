@@ -61,10 +61,6 @@ struct PredictionBankParams {
   std::vector<Real> alpha_w;                  // per demon: step size of w (>= 0; gtd only, may be empty otherwise)
   TraceParams trace;                          // cap, threshold and kind of every column's trace
   BankUpdate update = BankUpdate::lazy;       // update scheme
-  // Cache blocking (lazy): demons are updated in blocks whose slices of one step's rows fit in this
-  // many bytes (half the 1 MB L2 of the machine in docs/PERFORMANCE.md; 0: one block); results
-  // do not depend on it.
-  std::size_t block_bytes = std::size_t{512} << 10;
 };
 
 // The per-step scalars of one trace column (shared by all its demons).
@@ -118,9 +114,6 @@ class PredictionBank {
 
   static constexpr std::size_t kRing = 64;         // lazy: steps of pending sums kept (a power of two)
   static constexpr std::uint64_t kRecompute = 32;  // lazy GTD: A_d recomputed exactly every this many steps
-  // Cache blocks have at least this many demons (shorter row slices cost more loop overhead
-  // than they save; a multiple of a cache line of floats).
-  static constexpr std::size_t kMinBlock = 128;
 
  private:
   // out[d] = Σ_p φ_p m[i_p, d] for d in [d0, d1) (m as stored).
@@ -132,8 +125,6 @@ class PredictionBank {
                      std::size_t d0, std::size_t d1, const std::uint8_t* skip, Real* out) const noexcept;
   Real true_weight(const ZeroedArray<Real>& m, const std::vector<Real>& pending, std::size_t i,
                    std::size_t d) const noexcept;  // m̂[i, d] plus its pending update
-  // Demons per cache block of update_demons (a multiple of a cache line of floats, >= kMinBlock).
-  std::size_t block_demons(const SparseVector& phi, const SparseVector& phi_next) const noexcept;
   void eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
                     const ColumnStep* steps, const Real* reward, const Real* z);
   void lazy_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,

@@ -7,45 +7,26 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "tests/apps/cli_helpers.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result horde(const std::string& args) {
-  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
-
-std::string config(const std::string& name) { return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name; }
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using horde::testing::config;
+using horde::testing::run_horde;
+using horde::testing::read;
+using horde::testing::Result;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary | std::ios::trunc) << text; }
 
@@ -100,7 +81,7 @@ class Resume : public ::testing::Test {
   fs::path at(const std::string& name) const { return dir_ / name; }
   // Runs CONFIG to the end in folder `name`.
   void run_through(const std::string& config_path, const std::string& args, const std::string& name) {
-    const Result r = horde("run " + config_path + " " + args + " --quiet --out " + at(name).string());
+    const Result r = run_horde("run " + config_path + " " + args + " --quiet --out " + at(name).string());
     ASSERT_EQ(r.status, 0) << r.out;
   }
   // Expects folder b to hold the same results as folder a.
@@ -127,7 +108,7 @@ TEST_F(Resume, InterruptedRunResumesToTheSameResults) {
   ASSERT_TRUE(std::regex_search(status, m, std::regex("interrupted \\(SIGINT/SIGTERM\\) at step (\\d+)"))) << status;
   EXPECT_NE(status.find("\"checkpoint_step\": " + m[1].str() + "\n"), std::string::npos) << status;
 
-  const Result r = horde("run --resume " + at("stopped").string() + " --quiet --threads 2");
+  const Result r = run_horde("run --resume " + at("stopped").string() + " --quiet --threads 2");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("run done: "), std::string::npos) << r.out;
   expect_same_results("straight", "stopped");
@@ -138,7 +119,7 @@ TEST_F(Resume, KilledRunResumesFromItsLastCheckpoint) {
   run_through(config("mountain_car.yaml"), "run.checkpoint_every=4000 run.log.interval=500", "straight");
   ASSERT_EQ(run_and_stop(config("mountain_car.yaml"), kCarArgs, at("killed"), SIGKILL), -SIGKILL);
   ASSERT_NE(read(at("killed") / "status.json").find("\"status\": \"running\""), std::string::npos);
-  const Result r = horde("run --resume " + at("killed").string() + " --quiet");
+  const Result r = run_horde("run --resume " + at("killed").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   expect_same_results("straight", "killed");
 }
@@ -153,7 +134,7 @@ TEST_F(Resume, LuaConfigResumesFromTheRecordedFiles) {
   fs::copy(at("straight"), at("crashed"), fs::copy_options::recursive);
   write(at("crashed") / "status.json", "{\"status\": \"running\", \"reason\": \"\", \"steps\": 1700}\n");
   write(at("crashed") / "summary.json", "");
-  const Result r = horde("run --resume " + at("crashed").string() + " --quiet");
+  const Result r = run_horde("run --resume " + at("crashed").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   expect_same_results("straight", "crashed");
 }
@@ -165,7 +146,7 @@ TEST_F(Resume, RecordingAndReplayResume) {
               "online");
   fs::copy(at("online"), at("online_crashed"), fs::copy_options::recursive);
   write(at("online_crashed") / "status.json", "{\"status\": \"running\"}\n");
-  Result r = horde("run --resume " + at("online_crashed").string() + " --quiet");
+  Result r = run_horde("run --resume " + at("online_crashed").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   expect_same_results("online", "online_crashed");
   EXPECT_EQ(read(at("online") / "experience.hxp"), read(at("online_crashed") / "experience.hxp"));
@@ -176,7 +157,7 @@ TEST_F(Resume, RecordingAndReplayResume) {
   run_through(at("replay.yaml").string(), "~environment.step_limit", "offline");
   fs::copy(at("offline"), at("offline_crashed"), fs::copy_options::recursive);
   write(at("offline_crashed") / "status.json", "{\"status\": \"running\"}\n");
-  r = horde("run --resume " + at("offline_crashed").string() + " --quiet");
+  r = run_horde("run --resume " + at("offline_crashed").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   expect_same_results("offline", "offline_crashed");
 }
@@ -185,7 +166,7 @@ TEST_F(Resume, BadResumesFailClearlyAndTouchNothing) {
   run_through(config("random_walk.yaml"), "run.steps=3000 run.checkpoint_every=1000", "done");
   {  // a finished run
     const auto before = snapshot(at("done"));
-    const Result r = horde("run --resume " + at("done").string() + " --quiet");
+    const Result r = run_horde("run --resume " + at("done").string() + " --quiet");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(at("done").string() + ": the run is done; there is nothing to resume"), std::string::npos)
         << r.out;
@@ -199,7 +180,7 @@ TEST_F(Resume, BadResumesFailClearlyAndTouchNothing) {
   write(file, bytes.substr(0, 100));
   {
     const auto before = snapshot(at("truncated"));
-    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    const Result r = run_horde("run --resume " + at("truncated").string() + " --quiet");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(file.string() + ": truncated at byte 100 (the header says " + std::to_string(bytes.size()) +
                          " bytes)"),
@@ -212,35 +193,35 @@ TEST_F(Resume, BadResumesFailClearlyAndTouchNothing) {
   write(file, flipped);
   {
     const auto before = snapshot(at("truncated"));
-    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    const Result r = run_horde("run --resume " + at("truncated").string() + " --quiet");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(file.string() + ": checksum mismatch: the checkpoint is corrupted"), std::string::npos) << r.out;
     EXPECT_EQ(snapshot(at("truncated")), before);
   }
   fs::remove_all(at("truncated") / "checkpoint");
   {
-    const Result r = horde("run --resume " + at("truncated").string() + " --quiet");
+    const Result r = run_horde("run --resume " + at("truncated").string() + " --quiet");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(at("truncated").string() + ": no checkpoint to resume from"), std::string::npos) << r.out;
   }
   {
-    const Result r = horde("run --resume " + at("nowhere").string() + " --quiet");
+    const Result r = run_horde("run --resume " + at("nowhere").string() + " --quiet");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.out.find(at("nowhere").string() + ": no such run folder to resume"), std::string::npos) << r.out;
   }
 }
 
 TEST_F(Resume, ResumeTakesNoConfigAndNoOverrides) {
-  Result r = horde("run --resume " + at("x").string() + " run.steps=10");
+  Result r = run_horde("run --resume " + at("x").string() + " run.steps=10");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("run --resume DIR: overrides are not allowed (the run continues with the config recorded in "
                        "DIR), got 'run.steps=10'"),
             std::string::npos)
       << r.out;
-  r = horde("run " + config("random_walk.yaml") + " --resume " + at("x").string());
+  r = run_horde("run " + config("random_walk.yaml") + " --resume " + at("x").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("run --resume DIR: expected no CONFIG"), std::string::npos) << r.out;
-  r = horde("run " + config("random_walk.yaml") + " run.checkpoint_every=-1 --quiet --out " + at("bad").string());
+  r = run_horde("run " + config("random_walk.yaml") + " run.checkpoint_every=-1 --quiet --out " + at("bad").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("run.checkpoint_every"), std::string::npos) << r.out;
 }

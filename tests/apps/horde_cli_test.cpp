@@ -2,44 +2,23 @@
 // records, bad input exits 2 with FILE:LINE:COL messages and writes only the error report,
 // a recorded run replays bit-identically, and results do not depend on --threads.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
+
+#include "tests/apps/cli_helpers.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;  // stdout and stderr together
-};
-
-Result horde(const std::string& args) {
-  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
-
-std::string config(const std::string& name) { return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name; }
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using horde::testing::config;
+using horde::testing::run_horde;
+using horde::testing::read;
+using horde::testing::Result;
 
 // A fresh temporary folder per test.
 class HordeCli : public ::testing::Test {
@@ -65,7 +44,7 @@ double number_after(const std::string& text, const std::string& key) {
 }
 
 TEST_F(HordeCli, RunWritesACompleteRecord) {
-  const Result r = horde("run " + config("random_walk.yaml") + " --quiet --out " + at("run"));
+  const Result r = run_horde("run " + config("random_walk.yaml") + " --quiet --out " + at("run"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("results: " + at("run")), std::string::npos) << r.out;
   for (const char* f : {"config.yaml", "overrides.txt", "meta.json", "metrics.csv", "summary.json", "status.json"})
@@ -82,7 +61,7 @@ TEST_F(HordeCli, RunWritesACompleteRecord) {
 TEST_F(HordeCli, ExistingRunFolderIsNeverOverwritten) {
   fs::create_directories(dir_ / "taken");
   std::ofstream(dir_ / "taken/keep.txt") << "precious";
-  const Result r = horde("run " + config("random_walk.yaml") + " --quiet --out " + at("taken"));
+  const Result r = run_horde("run " + config("random_walk.yaml") + " --quiet --out " + at("taken"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("refusing to overwrite"), std::string::npos) << r.out;
   EXPECT_EQ(read(dir_ / "taken/keep.txt"), "precious");
@@ -97,7 +76,7 @@ TEST_F(HordeCli, BadConfigExitsTwoAndWritesOnlyTheErrorReport) {
                                    "    learner: {type: td, alpha: -1}\n"
                                    "    question: {target: b, gamma: 1.5, r: rewrd}\n"
                                    "    answer: {behaviour: b, features: t, lamda: 0.5}\n";
-  const Result r = horde("run " + at("bad.yaml") + " --quiet --out " + at("run"));
+  const Result r = run_horde("run " + at("bad.yaml") + " --quiet --out " + at("run"));
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find(at("bad.yaml") + ":6:"), std::string::npos) << r.out;  // alpha, with its line
   EXPECT_NE(r.out.find(":7:"), std::string::npos) << r.out;                     // gamma and r
@@ -109,34 +88,34 @@ TEST_F(HordeCli, BadConfigExitsTwoAndWritesOnlyTheErrorReport) {
 }
 
 TEST_F(HordeCli, BadCommandLinesExitTwo) {
-  EXPECT_EQ(horde("frobnicate").status, 2);
-  EXPECT_EQ(horde("run").status, 2);
-  const Result threads = horde("run " + config("random_walk.yaml") + " --threads zero");
+  EXPECT_EQ(run_horde("frobnicate").status, 2);
+  EXPECT_EQ(run_horde("run").status, 2);
+  const Result threads = run_horde("run " + config("random_walk.yaml") + " --threads zero");
   EXPECT_EQ(threads.status, 2);
   EXPECT_NE(threads.out.find("--threads: expected an integer >= 1, got 'zero'"), std::string::npos) << threads.out;
-  const Result missing = horde("check " + at("nowhere.yaml"));
+  const Result missing = run_horde("check " + at("nowhere.yaml"));
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("nowhere.yaml"), std::string::npos) << missing.out;
 }
 
 TEST_F(HordeCli, PrintConfigRoundTripsAndDiffShowsOverrides) {
-  const Result printed = horde("print-config " + config("mountain_car.yaml"));
+  const Result printed = run_horde("print-config " + config("mountain_car.yaml"));
   ASSERT_EQ(printed.status, 0) << printed.out;
   std::ofstream(at("printed.yaml")) << printed.out;
-  const Result again = horde("print-config " + at("printed.yaml"));
+  const Result again = run_horde("print-config " + at("printed.yaml"));
   ASSERT_EQ(again.status, 0) << again.out;
   EXPECT_EQ(again.out, printed.out);
-  const Result provenance = horde("print-config " + config("mountain_car.yaml") + " run.seed=7 --provenance");
+  const Result provenance = run_horde("print-config " + config("mountain_car.yaml") + " run.seed=7 --provenance");
   EXPECT_NE(provenance.out.find("seed: 7  # override #1 `run.seed=7`"), std::string::npos) << provenance.out;
-  const Result diff = horde("diff " + config("mountain_car.yaml") + " " + at("printed.yaml"));
+  const Result diff = run_horde("diff " + config("mountain_car.yaml") + " " + at("printed.yaml"));
   EXPECT_EQ(diff.out, "no differences\n");
   std::ofstream(at("other.yaml")) << "include: [" << config("mountain_car.yaml") << "]\nrun: {seed: 2}\n";
-  const Result changed = horde("diff " + config("mountain_car.yaml") + " " + at("other.yaml"));
+  const Result changed = run_horde("diff " + config("mountain_car.yaml") + " " + at("other.yaml"));
   EXPECT_NE(changed.out.find("~ run.seed: 1 -> 2"), std::string::npos) << changed.out;
 }
 
 TEST_F(HordeCli, ListShowsEveryRegistry) {
-  const Result r = horde("list");
+  const Result r = run_horde("list");
   ASSERT_EQ(r.status, 0);
   for (const char* name : {"greedy_gq", "off_pac", "emphatic_td", "perturbed_gibbs", "tile_coder", "timescale",
                            "mountain_car", "replay"})
@@ -144,7 +123,7 @@ TEST_F(HordeCli, ListShowsEveryRegistry) {
 }
 
 TEST_F(HordeCli, GreedyGqLearnsMountainCar) {
-  const Result r = horde("run " + config("mountain_car.yaml") + " --quiet --out " + at("run"));
+  const Result r = run_horde("run " + config("mountain_car.yaml") + " --quiet --out " + at("run"));
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string summary = read(dir_ / "run/summary.json");
   // A uniformly random policy needs thousands of steps (it mostly hits the 2000-step limit).
@@ -152,17 +131,17 @@ TEST_F(HordeCli, GreedyGqLearnsMountainCar) {
 }
 
 TEST_F(HordeCli, NextingHordeOfFiveHundredDemons) {
-  const Result one = horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 1 --out " + at("one"));
+  const Result one = run_horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 1 --out " + at("one"));
   ASSERT_EQ(one.status, 0) << one.out;
   EXPECT_NE(one.out.find("520 demons"), std::string::npos) << one.out;
-  const Result two = horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 2 --out " + at("two"));
+  const Result two = run_horde("run " + config("nexting.lua") + " run.steps=3000 --quiet --threads 2 --out " + at("two"));
   ASSERT_EQ(two.status, 0) << two.out;
   EXPECT_EQ(demons_of(read(dir_ / "one/summary.json")), demons_of(read(dir_ / "two/summary.json")));
   EXPECT_TRUE(fs::exists(dir_ / "one/lua/nexting.lua"));  // the Lua config is kept with the run
 }
 
 TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
-  const Result online = horde("run " + config("mountain_car.yaml") +
+  const Result online = run_horde("run " + config("mountain_car.yaml") +
                               " run.episodes=20 run.record.trajectory=true --quiet --out " + at("online"));
   ASSERT_EQ(online.status, 0) << online.out;
   ASSERT_TRUE(fs::exists(dir_ / "online/experience.hxp"));
@@ -170,19 +149,19 @@ TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
   std::ofstream(at("replay.yaml")) << "include: [" << config("mountain_car.yaml") << "]\n"
                                    << "environment: {type: replay, file: " << at("online/experience.hxp") << "}\n"
                                    << "run: {episodes: 20, steps: 0}\n";
-  const Result offline = horde("run " + at("replay.yaml") + " ~environment.step_limit --quiet --out " + at("offline"));
+  const Result offline = run_horde("run " + at("replay.yaml") + " ~environment.step_limit --quiet --out " + at("offline"));
   ASSERT_EQ(offline.status, 0) << offline.out;
   EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
 }
 
 TEST_F(HordeCli, SoccerMatchSeriesPrintsWinsDrawsLosses) {
   const std::string match = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/match_3v3.yaml";
-  const Result r = horde("run " + match + " games=2 seed=1 --out " + at("match"));
+  const Result r = run_horde("run " + match + " games=2 seed=1 --out " + at("match"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("W/D/L [0-9]+/[0-9]+/[0-9]+  goal difference"))) << r.out;
   const std::string summary = read(dir_ / "match/summary.json");
   EXPECT_EQ(number_after(summary, "games"), 2);
-  const Result bad = horde("run " + match + " gamez=2 --out " + at("bad"));
+  const Result bad = run_horde("run " + match + " gamez=2 --out " + at("bad"));
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("gamez"), std::string::npos) << bad.out;
 }
@@ -192,7 +171,7 @@ TEST_F(HordeCli, SoccerMatchSeriesPrintsWinsDrawsLosses) {
 // A Lua policy's size is known only when it runs: the run stops at its first call, before any
 // step, with the function's location, a failed status and exit 1.
 TEST_F(HordeCli, LuaPolicyWithTheWrongNumberOfActionsFailsTheRun) {
-  const Result r = horde("run " + config("baird.yaml") +
+  const Result r = run_horde("run " + config("baird.yaml") +
                          " '~policies.behaviour' '+policies.behaviour={lua: \"function(s) return {0.2, 0.3, 0.5} end\"}'"
                          " --quiet --out " + at("run"));
   EXPECT_EQ(r.status, 1) << r.out;
@@ -206,7 +185,7 @@ TEST_F(HordeCli, LuaPolicyWithTheWrongNumberOfActionsFailsTheRun) {
 // RUPEE is opt-in (two weight-sized vectors per demon): logged when run.log.metrics lists it,
 // refused at check time, with the key's location, when it would not fit in memory.
 TEST_F(HordeCli, RupeeIsLoggedWhenAskedForAndRefusedWhenTooLarge) {
-  const Result r = horde("run " + config("random_walk.yaml") +
+  const Result r = run_horde("run " + config("random_walk.yaml") +
                          " run.steps=20000 '+run.log.metrics=[prediction, rupee]' --quiet --out " + at("run"));
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string metrics = read(dir_ / "run/metrics.csv");
@@ -217,7 +196,7 @@ TEST_F(HordeCli, RupeeIsLoggedWhenAskedForAndRefusedWhenTooLarge) {
   EXPECT_LT(late, early);  // learning progress slows as GTD(λ) converges
   EXPECT_NE(read(dir_ / "run/summary.json").find("\"rupee\": "), std::string::npos);
 
-  const Result big = horde("check " + config("mountain_car.yaml") +
+  const Result big = run_horde("check " + config("mountain_car.yaml") +
                            " features.tiles.memory=268435456 '+run.log.metrics=[prediction, rupee]'");
   EXPECT_EQ(big.status, 2) << big.out;
   EXPECT_NE(big.out.find("error: run.log.metrics: rupee for 4 demons needs 16384 MiB (two vectors of the weight size "

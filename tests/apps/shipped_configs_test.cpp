@@ -11,19 +11,20 @@
 
 #include "apps/horde/load_horde.h"
 #include "core/horde/horde.h"
+#include "tests/apps/cli_helpers.h"
 #include "tests/core/baird_model.h"
 
 namespace horde {
 namespace {
 
-std::string example(const std::string& name) { return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name; }
+using testing::config;
 
 // A compiled shipped config and its Horde, run for the config's `run.steps`.
 struct ShippedRun {
   LoadedHorde loaded;
   std::unique_ptr<Horde> horde;
 
-  explicit ShippedRun(const std::string& name) : loaded(load_horde(example(name), {}, true)) {
+  explicit ShippedRun(const std::string& name) : loaded(load_horde(config(name), {}, true)) {
     if (!loaded.ok() || !loaded.compiled.ok()) throw std::runtime_error(loaded.config.diagnostics.report());
     const RunSettings& run = loaded.compiled.run;
     horde = std::make_unique<Horde>(*loaded.compiled.model, *loaded.compiled.environment, run.seed, run.threads);
@@ -84,7 +85,7 @@ TEST(ShippedConfigs, BairdSemiGradientTdDivergesWhileTdcConverges) {
 
 TEST(ShippedConfigs, InitialWeightsOfTheWrongLengthAreAConfigError) {
   const LoadedHorde loaded =
-      load_horde(example("baird.yaml"), {"demons.tdc.learner.initial_weights=[1, 2, 3]"}, true);
+      load_horde(config("baird.yaml"), {"demons.tdc.learner.initial_weights=[1, 2, 3]"}, true);
   ASSERT_FALSE(loaded.ok());
   const std::string report = loaded.config.diagnostics.report();
   EXPECT_NE(report.find("override #1 `demons.tdc.learner.initial_weights=[1, 2, 3]`: error:"), std::string::npos)
@@ -96,7 +97,7 @@ TEST(ShippedConfigs, InitialWeightsOfTheWrongLengthAreAConfigError) {
 TEST(ShippedConfigs, PoliciesWithTheWrongNumberOfActionsAreConfigErrors) {
   // Baird's environment has two actions (dashed, solid).
   const LoadedHorde loaded = load_horde(
-      example("baird.yaml"), {"policies.behaviour.distribution=[0.5, 0.25, 0.25]", "policies.solid.action=2"}, true);
+      config("baird.yaml"), {"policies.behaviour.distribution=[0.5, 0.25, 0.25]", "policies.solid.action=2"}, true);
   ASSERT_FALSE(loaded.ok());
   const std::string report = loaded.config.diagnostics.report();
   EXPECT_NE(report.find("override #1 `policies.behaviour.distribution=[0.5, 0.25, 0.25]`: error: "

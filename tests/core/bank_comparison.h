@@ -80,7 +80,6 @@ struct Case {
   BankUpdate update;
   std::size_t threads;
   std::string name;
-  std::size_t block_bytes = PredictionBankParams{}.block_bytes;  // cache blocking (1: blocks of kMinBlock demons)
 };
 
 inline std::unique_ptr<ThreadPool> pool_for(std::size_t threads) { return std::make_unique<ThreadPool>(threads); }
@@ -131,7 +130,6 @@ inline PredictionBankParams bank_params(const Case& c) {
   params.column_sizes = c.column_sizes;
   params.trace = c.trace;
   params.update = c.update;
-  params.block_bytes = c.block_bytes;
   std::size_t D = 0;
   for (auto n : c.column_sizes) D += n;
   for (std::size_t d = 0; d < D; ++d) {

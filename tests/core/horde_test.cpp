@@ -66,16 +66,26 @@ TEST(Horde, CompilesDemonsIntoBanksAndColumns) {
   EXPECT_EQ(model.find_demon("td_half"), 3u);
 }
 
+// Also RUPEE: through the runtime (banks' shared trace columns, a solo GQ demon's φ(S,A)) it
+// equals the reference monitor fed the reference learners' δ, φ and traces.
 TEST(Horde, BankedDemonsMatchReferenceLearnersOnTheSameStream) {
+  HordeBlueprint b = random_walk_blueprint();
+  DemonDecl q = prediction("gq_half", LearnerKind::gq, "target", "half", 0.05);
+  q.alpha_w = 0.01;
+  b.demons.push_back(q);
   RandomWalk env;
-  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  HordeModel model(b, env.signals(), env.num_actions());
   Horde horde(model, env, 42);
+  horde.monitor_rupee();
   horde.start();
   const TraceParams trace{1000, 0, TraceKind::accumulating};
   GTDLambda half({7, 0.05, 0.01, trace}), nine({7, 0.03, 0.01, trace}), nine_b({7, 0.02, 0.01, trace});
   TDLambda td({7, 0.05, trace});
-  SparseVector phi(1), next(1);
-  const double target_prob[2] = {0.3, 0.7};
+  GQLambda gq({7, 2, 0.05, 0.01, trace});
+  Rupee half_rupee({7, 0.05, {}, {}, 100000}), td_rupee({7, 0.05, {}, {}, 100000}), gq_rupee({14, 0.05, {}, {}, 100000});
+  SparseVector phi(1), next(1), phi_sa(1);
+  const Real target_prob[2] = {0.3, 0.7};
+  Real early_rupee = 0;
   for (int t = 0; t < 3000; ++t) {
     phi.clear();
     phi.push(static_cast<Index>(horde.signals()[0]));
@@ -89,80 +99,37 @@ TEST(Horde, BankedDemonsMatchReferenceLearnersOnTheSameStream) {
     tr.reward = ts.reward;
     tr.gamma_next = ts.terminal() ? 0 : 1;
     tr.lambda = tr.lambda_next = 0.5;
-    EXPECT_NEAR(horde.report(0).delta, half.update(phi, next, tr), 1e-12);
+    const Real half_delta = half.update(phi, next, tr);
+    EXPECT_NEAR(horde.report(0).delta, half_delta, 1e-12);
+    const Real gq_delta = gq.update(phi, a, target_prob, next, tr);
+    EXPECT_NEAR(horde.report(4).delta, gq_delta, 1e-12);
     Transition on = tr;
     on.rho = 1;
-    EXPECT_NEAR(horde.report(3).delta, td.update(phi, next, on), 1e-12);
+    const Real td_delta = td.update(phi, next, on);
+    EXPECT_NEAR(horde.report(3).delta, td_delta, 1e-12);
     tr.lambda = tr.lambda_next = 0.9;
     EXPECT_NEAR(horde.report(1).delta, nine.update(phi, next, tr), 1e-12);
     EXPECT_NEAR(horde.report(2).delta, nine_b.update(phi, next, tr), 1e-12);
+    phi_sa.clear();
+    phi_sa.push(phi.index(0) * 2 + a);
+    ASSERT_NEAR(horde.report(0).rupee, half_rupee.update(half_delta, phi, half.trace()), 1e-9) << "step " << t;
+    ASSERT_NEAR(horde.report(3).rupee, td_rupee.update(td_delta, phi, td.trace()), 1e-9) << "step " << t;
+    ASSERT_NEAR(horde.report(4).rupee, gq_rupee.update(gq_delta, phi_sa, gq.trace()), 1e-9) << "step " << t;
+    if (t == 100) early_rupee = horde.report(0).rupee;
     if (ts.last()) {
       for (auto* l : {&half, &nine, &nine_b}) l->start_episode();
       td.start_episode();
+      gq.start_episode();
     }
   }
   EXPECT_GT(horde.episodes(), 100u);
+  EXPECT_LT(horde.report(0).rupee, early_rupee / 2);  // RUPEE falls as GTD(λ) learns
   // The target goes right with 0.7: v_π of the middle state of the 5-state walk is well above
   // the behaviour's 0.5; the on-policy TD demon estimates the behaviour's 0.5.
   SparseVector middle(1);
   middle.push(3);
   EXPECT_GT(half.predict(middle), 0.6);
   EXPECT_NEAR(td.predict(middle), 0.5, 0.1);
-}
-
-// RUPEE through the runtime (banks' shared trace columns, a solo GQ demon's φ(S,A)) equals
-// the reference monitor fed the reference learners' δ, φ and traces.
-TEST(Horde, RupeeOfEveryDemonMatchesTheReferenceMonitor) {
-  HordeBlueprint b = random_walk_blueprint();
-  DemonDecl q = prediction("gq_half", LearnerKind::gq, "target", "half", 0.05);
-  q.alpha_w = 0.01;
-  b.demons.push_back(q);
-  RandomWalk env;
-  HordeModel model(b, env.signals(), env.num_actions());
-  for (std::size_t threads : {1, 2}) {
-    Horde horde(model, env, 42, threads);
-    horde.monitor_rupee();
-    horde.start();
-    const TraceParams trace{1000, 0, TraceKind::accumulating};
-    GTDLambda half({7, 0.05, 0.01, trace});
-    TDLambda td({7, 0.05, trace});
-    GQLambda gq({7, 2, 0.05, 0.01, trace});
-    Rupee half_rupee({7, 0.05, {}, {}, 100000}), td_rupee({7, 0.05, {}, {}, 100000}), gq_rupee({14, 0.05, {}, {}, 100000});
-    SparseVector phi(1), next(1), phi_sa(1);
-    const Real target_prob[2] = {0.3, 0.7};
-    Real first = 0;
-    for (int t = 0; t < 3000; ++t) {
-      phi.clear();
-      phi.push(static_cast<Index>(horde.signals()[0]));
-      const Index a = horde.action();
-      horde.step();
-      const TimeStep& ts = horde.last_step();
-      next.clear();
-      next.push(static_cast<Index>(horde.arrived_signals()[0]));
-      Transition tr;
-      tr.rho = target_prob[a] / 0.5;
-      tr.reward = ts.reward;
-      tr.gamma_next = ts.terminal() ? 0 : 1;
-      tr.lambda = tr.lambda_next = 0.5;
-      Transition on = tr;
-      on.rho = 1;
-      const Real half_delta = half.update(phi, next, tr), td_delta = td.update(phi, next, on);
-      const Real gq_delta = gq.update(phi, a, target_prob, next, tr);
-      phi_sa.clear();
-      phi_sa.push(phi.index(0) * 2 + a);
-      ASSERT_NEAR(horde.report(4).delta, gq_delta, 1e-9) << "step " << t;
-      ASSERT_NEAR(horde.report(0).rupee, half_rupee.update(half_delta, phi, half.trace()), 1e-9) << "step " << t;
-      ASSERT_NEAR(horde.report(3).rupee, td_rupee.update(td_delta, phi, td.trace()), 1e-9) << "step " << t;
-      ASSERT_NEAR(horde.report(4).rupee, gq_rupee.update(gq_delta, phi_sa, gq.trace()), 1e-9) << "step " << t;
-      if (t == 100) first = horde.report(0).rupee;
-      if (ts.last()) {
-        half.start_episode();
-        td.start_episode();
-        gq.start_episode();
-      }
-    }
-    EXPECT_LT(horde.report(0).rupee, first / 2) << "RUPEE falls as GTD learns";
-  }
 }
 
 TEST(Horde, RupeeRefusesWhatWouldNotFitInMemory) {
@@ -192,6 +159,8 @@ TEST(Horde, ResultsAreBitIdenticalForAnyThreadCount) {
   RandomWalk env1, env2;
   HordeModel model(b, env1.signals(), env1.num_actions());
   Horde one(model, env1, 7, 1), two(model, env2, 7, 2);
+  one.monitor_rupee();  // RUPEE runs on the pool too
+  two.monitor_rupee();
   one.start();
   two.start();
   for (int t = 0; t < 500; ++t) {
@@ -201,6 +170,7 @@ TEST(Horde, ResultsAreBitIdenticalForAnyThreadCount) {
   for (Index d = 0; d < model.demons().size(); ++d) {
     ASSERT_EQ(one.report(d).prediction, two.report(d).prediction) << model.demons()[d].decl.name;
     ASSERT_EQ(one.report(d).delta, two.report(d).delta);
+    ASSERT_EQ(one.report(d).rupee, two.report(d).rupee);
   }
 }
 

@@ -104,25 +104,13 @@ TEST(PredictionBank, ThreadCountsGiveIdenticalBits) {
   }
 }
 
-TEST(PredictionBank, CacheBlocksMatchReference) {
-  // 160 lazy demons updated in cache blocks of kMinBlock = 128 (block_bytes = 1): one thread
-  // splits [0, 160) into [0, 128) inside column 0 and [128, 160) across columns 0, 1 and 2;
-  // two threads' ranges end inside blocks. Every demon's numbers are its reference learner's.
-  static_assert(PredictionBank::kMinBlock < 130, "the blocks must split the first column");
-  for (PredictionKind kind : {PredictionKind::td, PredictionKind::gtd})
-    for (std::size_t threads : {1, 2})
-      compare({kind, {130, 20, 10}, TraceParams{20, 1e-3, TraceKind::accumulating}, BankUpdate::lazy, threads, "blocks",
-               1},
-              100, 151, false, kTolerance);
-}
-
 TEST(PredictionBank, RoleMixMatchesReferenceOnAnyThreadCount) {
   // W3 of bench/banks_bench.cpp in small: a Greedy-GQ(λ) control demon over 12 actions acts
   // ε-greedily, and 12 trace columns of 11 GTD(λ) demons predict about "always take action
   // k": ρ_k = [A = k]/π_b(A|S), so every step cuts 11 of the 12 column traces. As in the Horde
-  // runtime, the control demon's update runs on the pool beside the bank's demon ranges (and
-  // blocks of 128 demons, block_bytes = 1). With 1, 2 and 3 threads every δ of the bank and
-  // the control demon are the same bits, and the bank's δ match per-demon reference GTD(λ).
+  // runtime, the control demon's update runs on the pool beside the bank's demon ranges. With
+  // 1, 2 and 3 threads every δ of the bank and the control demon are the same bits, and the
+  // bank's δ match per-demon reference GTD(λ).
   constexpr Index kActions = 12;
   constexpr std::size_t kPer = 11, D = kActions * kPer;
   const TraceParams trace{40, 1e-4, TraceKind::accumulating};
@@ -140,7 +128,6 @@ TEST(PredictionBank, RoleMixMatchesReferenceOnAnyThreadCount) {
       p.alpha_w.push_back(0.002 * static_cast<double>(d % 3));
     }
     p.trace = trace;
-    p.block_bytes = 1;
     PredictionBank bank(p);
     std::vector<std::unique_ptr<Reference>> refs;
     if (with_reference)

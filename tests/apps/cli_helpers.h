@@ -1,0 +1,44 @@
+// Shorthands for the end-to-end tests of the `horde` program: run the real binary, read files.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace horde::testing {
+
+struct Result {
+  int status;        // exit status (-1 if the program did not exit normally)
+  std::string out;   // stdout and stderr together
+};
+
+// Runs `horde ARGS` through the shell and collects what it printed.
+inline Result run_horde(const std::string& args) {
+  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+// A shipped example config: configs/examples/NAME.
+inline std::string config(const std::string& name) {
+  return std::string(HORDE_SOURCE_DIR) + "/configs/examples/" + name;
+}
+
+// A file's bytes ("" if it cannot be read).
+inline std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace horde::testing
