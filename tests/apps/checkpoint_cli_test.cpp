@@ -69,15 +69,9 @@ int run_and_stop(const std::string& config_path, const std::vector<std::string>&
 }
 
 // A fresh temporary folder per test.
-class Resume : public ::testing::Test {
+class Resume : public horde::testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("horde_resume_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  Resume() : TempFolderTest("horde_resume") {}
   fs::path at(const std::string& name) const { return dir_ / name; }
   // Runs CONFIG to the end in folder `name`.
   void run_through(const std::string& config_path, const std::string& args, const std::string& name) {
@@ -90,7 +84,6 @@ class Resume : public ::testing::Test {
     EXPECT_EQ(untimed(read(at(a) / "summary.json")), untimed(read(at(b) / "summary.json")));
     EXPECT_NE(read(at(b) / "status.json").find("\"status\": \"done\""), std::string::npos) << read(at(b) / "status.json");
   }
-  fs::path dir_;
 };
 
 // Mountain Car with its Greedy-GQ controller (ε-greedy: the behaviour's random stream matters),

@@ -1,7 +1,9 @@
 // Shorthands for the end-to-end tests of the `horde` program: run the real binary, read files.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -40,5 +42,23 @@ inline std::string read(const std::filesystem::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+// A fresh temporary folder per test (temp/<prefix>_<pid>_<test name>), removed afterwards.
+class TempFolderTest : public ::testing::Test {
+ protected:
+  explicit TempFolderTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + "_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;  // the test's folder
+
+ private:
+  std::string prefix_;
+};
 
 }  // namespace horde::testing

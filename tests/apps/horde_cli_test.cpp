@@ -21,17 +21,10 @@ using horde::testing::read;
 using horde::testing::Result;
 
 // A fresh temporary folder per test.
-class HordeCli : public ::testing::Test {
+class HordeCli : public horde::testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("horde_cli_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  HordeCli() : TempFolderTest("horde_cli") {}
   std::string at(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 // The "demons" array of summary.json (everything but timings).

@@ -12,6 +12,27 @@
 
 namespace horde::test {
 
+// One step of both traces (e = factor·e + phi, then threshold and cap); records a failure and
+// returns false unless they then hold exactly the same values.
+inline bool step_both_and_compare(SparseTrace& reference, LazyTrace& lazy, Real factor, const SparseVector& phi,
+                                  int t) {
+  reference.scale_and_add(factor, phi, 1);
+  lazy.decay(factor);
+  lazy.add(phi, 1);
+  lazy.settle();
+  if (lazy.size() != reference.size()) {
+    ADD_FAILURE() << "step " << t << ": size " << lazy.size() << " != " << reference.size();
+    return false;
+  }
+  for (Index i = 0; i < lazy.memory(); ++i) {
+    if (lazy.value_at(i) != reference.value_at(i)) {
+      ADD_FAILURE() << "step " << t << " index " << i << ": " << lazy.value_at(i) << " != " << reference.value_at(i);
+      return false;
+    }
+  }
+  return true;
+}
+
 // Off-PAC's actor pattern: every step adds A values per feature for many features (more than
 // the cap), values drawn from a few distinct dyadic numbers (heavy ties), some indices twice
 // in one step. Dyadic factors and values keep both implementations exact, so they must agree
@@ -37,20 +58,7 @@ inline std::uint64_t compare_dyadic_bursts(TraceKind kind, std::size_t cap, Real
     }
     for (int d = 0; d < 3; ++d) phi.push(static_cast<Index>(rng.below(kStates * kActions)), 0.5);  // repeats
     const Real factor = factors[rng.below(6)];
-    reference.scale_and_add(factor, phi, 1);
-    lazy.decay(factor);
-    lazy.add(phi, 1);
-    lazy.settle();
-    if (lazy.size() != reference.size()) {
-      ADD_FAILURE() << "step " << t << ": size " << lazy.size() << " != " << reference.size();
-      return 0;
-    }
-    for (Index i = 0; i < kStates * kActions; ++i) {
-      if (lazy.value_at(i) != reference.value_at(i)) {
-        ADD_FAILURE() << "step " << t << " index " << i << ": " << lazy.value_at(i) << " != " << reference.value_at(i);
-        return 0;
-      }
-    }
+    if (!step_both_and_compare(reference, lazy, factor, phi, t)) return 0;
   }
   EXPECT_EQ(lazy.evictions(), reference.evictions());
   return lazy.evictions();

@@ -199,20 +199,7 @@ std::uint64_t compare_tie_clusters(Index distinct, std::uint64_t seed) {
       }
     }
     const Real factor = factors[rng.below(6)];
-    reference.scale_and_add(factor, phi, 1);
-    lazy.decay(factor);
-    lazy.add(phi, 1);
-    lazy.settle();
-    if (lazy.size() != reference.size()) {
-      ADD_FAILURE() << "step " << t << ": size " << lazy.size() << " != " << reference.size();
-      return 0;
-    }
-    for (Index i = 0; i < kStates * kActions; ++i) {
-      if (lazy.value_at(i) != reference.value_at(i)) {
-        ADD_FAILURE() << "step " << t << " index " << i << ": " << lazy.value_at(i) << " != " << reference.value_at(i);
-        return 0;
-      }
-    }
+    if (!test::step_both_and_compare(reference, lazy, factor, phi, t)) return 0;
   }
   EXPECT_EQ(lazy.evictions(), reference.evictions());
   return lazy.evictions();
