@@ -50,6 +50,10 @@ constexpr std::size_t kCountedSteps = 256;  // untimed steps over which bytes_pe
 // Untimed steps before timing: one whole cycle of the feature stream, so that every weight row
 // the stream uses is resident (first touches are page faults, not learning) and the trace is full.
 std::size_t warm_up_steps(const bench::FeatureStream& fs) { return fs.size(); }
+// A reference learner's weights are resident from construction (std::vector zero-fills them):
+// its warm-up only fills the traces (they saturate within ~50 steps), which keeps the slow
+// runs (W1 at N = 1000: 4 minutes per 4094 steps) practical.
+constexpr std::size_t kReferenceWarmUp = 512;
 
 // ---- shared helpers ----
 
@@ -232,7 +236,7 @@ void run_bank(benchmark::State& state, const Workload& w, BankUpdate update) {
     const SparseVector& next = fs.phi(t + 1);
     bank.update_trace(phi, cols.data());
     run_parts(pool, threads, [&](std::size_t part) {
-      bank.update_demons(D * part / threads, D * (part + 1) / threads, phi, next, cols.data(), r.data(), z.data());
+      bank.update_demons(bank.part_begin(part, threads), bank.part_begin(part + 1, threads), phi, next, cols.data(), r.data(), z.data());
     });
     ++t;
   };
@@ -275,7 +279,7 @@ void run_reference(benchmark::State& state, const Workload& w, Params params) {
     });
     ++t;
   };
-  for (std::size_t warm = 0; warm < warm_up_steps(fs); ++warm) one_step();
+  for (std::size_t warm = 0; warm < kReferenceWarmUp; ++warm) one_step();
   for (auto _ : state) one_step();
   report(state, D, growth, 0, learners[0]->trace().size());
 }
@@ -364,7 +368,7 @@ void BM_W3_Bank(benchmark::State& state) {
       if (part + 1 == threads) bank.update_trace(fs.phi(t), cols.data());
     });
     run_parts(pool, threads, [&](std::size_t part) {
-      bank.update_demons(D * part / threads, D * (part + 1) / threads, fs.phi(t), fs.phi(t + 1), cols.data(), r.data(),
+      bank.update_demons(bank.part_begin(part, threads), bank.part_begin(part + 1, threads), fs.phi(t), fs.phi(t + 1), cols.data(), r.data(),
                          z.data());
     });
     ++t;
@@ -411,7 +415,7 @@ void BM_W3_Reference(benchmark::State& state) {
     ++t;
     choice = choose_role(control, ps.phi(t), q, probs, behaviour, rng);
   };
-  for (std::size_t warm = 0; warm < warm_up_steps(fs); ++warm) one_step();
+  for (std::size_t warm = 0; warm < kReferenceWarmUp; ++warm) one_step();
   for (auto _ : state) one_step();
   report(state, D + 1, growth, 0, control.trace().size());
 }

@@ -92,7 +92,7 @@ void PredictionBank::start_episode() noexcept {
 
 // ---- reading weights ----
 
-Real PredictionBank::true_weight(const ZeroedArray<Real>& m, const std::vector<Real>& pending, std::size_t i,
+Real PredictionBank::true_weight(const ZeroedArray<Real>& m, const LineAlignedVector<Real>& pending, std::size_t i,
                                  std::size_t d) const noexcept {
   const Real stored = m[i * stride_ + d];
   const std::int32_t j = trace_.position(static_cast<Index>(i));
@@ -127,7 +127,7 @@ void PredictionBank::sum_rows(const ZeroedArray<Real>& m, const SparseVector& ph
     row::add_scaled_row(out + d0, m.data() + static_cast<std::size_t>(phi.index(p)) * stride_ + d0, phi.value(p), d1 - d0);
 }
 
-void PredictionBank::sum_true_rows(const ZeroedArray<Real>& m, const std::vector<Real>& pending,
+void PredictionBank::sum_true_rows(const ZeroedArray<Real>& m, const LineAlignedVector<Real>& pending,
                                    const SparseVector& phi, std::size_t d0, std::size_t d1, const std::uint8_t* skip,
                                    Real* out) const noexcept {
   const std::size_t S = stride_, K = columns();
@@ -204,6 +204,13 @@ void PredictionBank::update_trace(const SparseVector& phi, const ColumnStep* ste
   }
   trace_.decay_and_add(decay_.data(), phi, add_.data());
   if (lazy()) lazy_bookkeeping();
+}
+
+std::size_t PredictionBank::part_begin(std::size_t part, std::size_t parts) const noexcept {
+  constexpr std::size_t kLine = 64 / sizeof(Real);
+  if (part >= parts) return demons_;
+  const std::size_t even = demons_ * part / parts;
+  return std::min(demons_, (even + kLine / 2) / kLine * kLine);  // the nearest line boundary
 }
 
 void PredictionBank::update_demons(std::size_t d0, std::size_t d1, const SparseVector& phi,

@@ -30,6 +30,7 @@
 #include <span>
 #include <vector>
 
+#include "core/banks/line_aligned_vector.h"
 #include "core/banks/shared_trace.h"
 #include "core/banks/zeroed_array.h"
 #include "core/learners/trace_params.h"
@@ -92,6 +93,9 @@ class PredictionBank {
   void update_trace(const SparseVector& phi, const ColumnStep* steps);
   // Phase 2 for demons [d0, d1): δ and the weight updates. Disjoint ranges may run in parallel;
   // after each update_trace, the ranges must cover [0, D) exactly once.
+  // Where part `part` of `parts` near-equal demon ranges starts (part_begin(parts) = D), on a
+  // cache-line boundary of the weight rows so that two threads never write one line.
+  std::size_t part_begin(std::size_t part, std::size_t parts) const noexcept;
   void update_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
                      const ColumnStep* steps, const Real* reward, const Real* z);
 
@@ -121,9 +125,9 @@ class PredictionBank {
                 Real* out) const noexcept;
   // out[d] += the same with the true (lazy) weights m̂ + ẽ·P(t_i), leaving out the entries p of φ
   // with skip[p] set (skip may be null).
-  void sum_true_rows(const ZeroedArray<Real>& m, const std::vector<Real>& pending, const SparseVector& phi,
+  void sum_true_rows(const ZeroedArray<Real>& m, const LineAlignedVector<Real>& pending, const SparseVector& phi,
                      std::size_t d0, std::size_t d1, const std::uint8_t* skip, Real* out) const noexcept;
-  Real true_weight(const ZeroedArray<Real>& m, const std::vector<Real>& pending, std::size_t i,
+  Real true_weight(const ZeroedArray<Real>& m, const LineAlignedVector<Real>& pending, std::size_t i,
                    std::size_t d) const noexcept;  // m̂[i, d] plus its pending update
   void eager_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
                     const ColumnStep* steps, const Real* reward, const Real* z);
@@ -153,14 +157,15 @@ class PredictionBank {
   ZeroedArray<Real> v_;              // value weights (v̂ when lazy), row i at i*stride_
   ZeroedArray<Real> w_;              // correction weights (gtd only)
   SharedTrace trace_;
-  // Per-step scratch, sized at construction (no allocation per step).
-  std::vector<Real> pred_, pred_next_, delta_, ew_, wphi_, scaled_v_, scaled_w_;
-  std::vector<Real> decay_, add_;           // per column, for the trace recursion
-  std::vector<Real> follow_on_, rho_prev_;  // emphatic: F and ρ_{t-1} per column
+  // Per-step scratch, sized at construction (no allocation per step); line-aligned so that
+  // threads writing disjoint part_begin ranges never share a cache line.
+  LineAlignedVector<Real> pred_, pred_next_, delta_, ew_, wphi_, scaled_v_, scaled_w_;
+  LineAlignedVector<Real> decay_, add_;           // per column, for the trace recursion
+  LineAlignedVector<Real> follow_on_, rho_prev_;  // emphatic: F and ρ_{t-1} per column
   // Lazy scheme state.
-  std::vector<Real> pending_v_, pending_w_;  // P_d(h) of v and w at slot h·stride_ (kRing slots)
-  std::vector<Real> corr_;                   // A_d = Σ ẽ w[i,d] (gtd)
-  std::vector<Real> squares_;                // per column: Σ ẽ² over the trace (gtd)
+  LineAlignedVector<Real> pending_v_, pending_w_;  // P_d(h) of v and w at slot h·stride_ (kRing slots)
+  LineAlignedVector<Real> corr_;                   // A_d = Σ ẽ w[i,d] (gtd)
+  LineAlignedVector<Real> squares_;                // per column: Σ ẽ² over the trace (gtd)
   std::vector<std::uint64_t> live_slots_;    // slots that rows refer to after this step (with now's)
   std::vector<std::uint64_t> used_slots_;    // slots that rows or reports refer to during this step
 };

@@ -16,7 +16,12 @@ namespace horde {
 namespace {
 
 constexpr double kUdeRate = 0.01;          // β of every demon's UDE
-constexpr std::size_t kChunkDemons = 256;  // demons per parallel work item of a bank
+// A bank is split into parts for the pool only when every part keeps at least this many
+// demons: two threads updating halves of the same weight rows slow each other down (measured:
+// W1 with 1000 demons took 0.90 ms per step on 2 threads against 0.37 ms on 1), and a split
+// paid off only from about 8000 demons (docs/PERFORMANCE.md, "Threads"). Smaller banks run
+// whole, in parallel with the other banks and the solo demons.
+constexpr std::size_t kMinPartDemons = 4096;
 
 std::unique_ptr<Policy> make_policy(const PolicyDecl& p, Index actions) {
   switch (p.kind) {
@@ -94,7 +99,7 @@ Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std:
     columns_.emplace_back(cb.columns.size());
     rewards_.emplace_back(cb.demons.size(), 0);
     zs_.emplace_back(cb.demons.size(), 0);
-    const std::size_t chunks = threads == 1 ? 1 : (cb.demons.size() + kChunkDemons - 1) / kChunkDemons;
+    const std::size_t chunks = std::clamp<std::size_t>(cb.demons.size() / kMinPartDemons, 1, threads);
     chunks_.push_back(chunks);
     for (std::size_t c = 0; c < chunks; ++c) tasks_.emplace_back(b, c);
   }
@@ -323,8 +328,8 @@ void Horde::learn(const TimeStep& ts) {
     const auto [b, c] = tasks_[t];
     if (b != kNone) {
       const CompiledBank& cb = model_.banks()[b];
-      const std::size_t D = cb.demons.size(), n = chunks_[b];
-      const std::size_t d0 = D * c / n, d1 = D * (c + 1) / n;
+      const std::size_t n = chunks_[b];
+      const std::size_t d0 = banks_[b]->part_begin(c, n), d1 = banks_[b]->part_begin(c + 1, n);
       banks_[b]->update_demons(d0, d1, features_[cb.features], next_features_[cb.features], columns_[b].data(),
                                rewards_[b].data(), zs_[b].data());
       return;

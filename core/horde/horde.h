@@ -78,6 +78,7 @@ class Horde {
   Real weight(Index demon, std::size_t i) const;
   const HordeModel& model() const noexcept { return model_; }
   std::size_t threads() const noexcept { return pool_.threads(); }
+  std::size_t bank_parts(std::size_t bank) const { return chunks_.at(bank); }  // demon ranges run in parallel
   const PredictionBank& bank(Index b) const { return *banks_[b]; }
   // Checkpoints (core/horde/state_archive.h): every demon's weights and traces, the monitors,
   // the signals, features and policies at S_t, the action, the counters, the behaviour's

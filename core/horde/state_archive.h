@@ -81,8 +81,8 @@ class StateWriter {
   void io(const bool& value) { io(static_cast<std::uint8_t>(value)); }  // as one byte
   void io(const std::string& text);                                     // length and characters
   void io(const Rng& rng);                                              // the generator's whole state
-  template <class T>
-  void io(const std::vector<T>& values) {  // size, then the values (scalars)
+  template <class T, class Allocator>
+  void io(const std::vector<T, Allocator>& values) {  // size, then the values (scalars)
     io(static_cast<std::uint64_t>(values.size()));
     bytes(values.data(), values.size() * sizeof(T));
   }
@@ -135,8 +135,8 @@ class StateReader {
   void io(bool& value);
   void io(std::string& text);
   void io(Rng& rng);
-  template <class T>
-  void io(std::vector<T>& values) {  // resized in place (its capacity kept)
+  template <class T, class Allocator>
+  void io(std::vector<T, Allocator>& values) {  // resized in place (its capacity kept)
     values.resize(count(sizeof(T)));
     bytes(values.data(), values.size() * sizeof(T));
   }

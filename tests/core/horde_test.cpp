@@ -153,17 +153,20 @@ TEST(Horde, RupeeRefusesWhatWouldNotFitInMemory) {
 
 TEST(Horde, ResultsAreBitIdenticalForAnyThreadCount) {
   HordeBlueprint b = random_walk_blueprint();
-  for (int k = 0; k < 600; ++k)  // enough demons for several chunks per bank
+  for (int k = 0; k < 8200; ++k)  // enough demons for the GTD bank to be split in two
     b.demons.push_back(prediction("extra" + std::to_string(k), LearnerKind::gtd, "target",
                                   k % 2 ? "half" : "lambda9", 0.001 * (1 + k % 7)));
   RandomWalk env1, env2;
   HordeModel model(b, env1.signals(), env1.num_actions());
   Horde one(model, env1, 7, 1), two(model, env2, 7, 2);
+  ASSERT_EQ(one.bank_parts(0), 1u);
+  ASSERT_EQ(two.bank_parts(0), 2u);  // 8203 GTD demons: two parts of at least 4096
+  ASSERT_EQ(two.bank_parts(1), 1u);  // one TD demon: whole
   one.monitor_rupee();  // RUPEE runs on the pool too
   two.monitor_rupee();
   one.start();
   two.start();
-  for (int t = 0; t < 500; ++t) {
+  for (int t = 0; t < 300; ++t) {
     one.step();
     two.step();
   }

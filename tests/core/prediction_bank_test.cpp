@@ -253,6 +253,27 @@ TEST(PredictionBank, UntouchedRowsAreNotResident) {
   EXPECT_NEAR(bank.weight(10, 5), 0.1, 1e-12);  // δ = 1 + 0 - 0, e_10 = 1
 }
 
+TEST(PredictionBank, ThreadPartsStartOnCacheLinesAndCoverEveryDemon) {
+  constexpr std::size_t kLine = 64 / sizeof(Real);
+  PredictionBankParams p{PredictionKind::td, 10, {300}, std::vector<Real>(300, 0.1), {}, TraceParams{}};
+  const PredictionBank bank(p);
+  EXPECT_EQ(bank.part_begin(0, 2), 0u);
+  EXPECT_EQ(bank.part_begin(1, 2), sizeof(Real) == 8 ? 152u : 144u);  // the line boundary nearest 150
+  EXPECT_EQ(bank.part_begin(2, 2), 300u);
+  for (std::size_t parts : {1, 2, 3, 7, 40, 400}) {
+    std::size_t previous = 0;
+    for (std::size_t part = 1; part <= parts; ++part) {
+      const std::size_t begin = bank.part_begin(part, parts);
+      EXPECT_GE(begin, previous) << parts << " parts";  // ordered (empty parts allowed)
+      if (part < parts) {
+        EXPECT_EQ(begin % kLine, 0u) << "part " << part << " of " << parts;
+      }
+      previous = begin;
+    }
+    EXPECT_EQ(previous, 300u) << parts << " parts";
+  }
+}
+
 TEST(PredictionBank, RowsOfNearlyAPageArePaddedToOnePage) {
   // Rows of 4000 bytes (1000 float or 500 double demons) are padded to 4096, so that each
   // touched row is one page (unpadded, most would straddle two). Three rows are touched.
