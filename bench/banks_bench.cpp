@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <functional>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -93,7 +92,8 @@ const bench::FeatureStream& w3_features() {  // W1's variables tiled twice: stat
 }
 
 // Runs `task(part)` for part in [0, parts) on the pool (or inline for one thread).
-void run_parts(ThreadPool& pool, std::size_t parts, const std::function<void(std::size_t)>& task) {
+template <class Task>
+void run_parts(ThreadPool& pool, std::size_t parts, Task&& task) {
   if (parts == 1) {
     task(0);
   } else {

@@ -57,10 +57,12 @@ void PredictionBank::fields(Self& self, Archive& a) {
   a.io(self.v_);
   a.io(self.w_);
   a.object(self.trace_);
-  for (auto* v : {&self.pred_, &self.pred_next_, &self.delta_, &self.ew_, &self.wphi_, &self.scaled_v_,
-                  &self.scaled_w_, &self.decay_, &self.add_, &self.follow_on_, &self.rho_prev_, &self.pending_v_,
-                  &self.pending_w_, &self.corr_, &self.squares_})
+  // In one fixed order (the checkpoint layout): per-demon scratch, per-column scratch, lazy state.
+  for (auto* v : {&self.pred_, &self.pred_next_, &self.delta_, &self.ew_, &self.wphi_, &self.scaled_v_, &self.scaled_w_})
     a.io(*v);
+  for (auto* v : {&self.decay_, &self.add_, &self.follow_on_, &self.rho_prev_}) a.io(*v);
+  for (auto* v : {&self.pending_v_, &self.pending_w_, &self.corr_}) a.io(*v);
+  a.io(self.squares_);
   a.io(self.live_slots_);
   a.io(self.used_slots_);
 }

@@ -16,8 +16,10 @@ namespace {
 // Floats between the starts of two weight rows: D rounded up to a cache line (64 bytes, so
 // that rows start aligned for the vector loops), and up to whole pages when that costs less
 // than 1/16 more (1000 demons: 4096 bytes instead of 4000, so a row is one page, not two).
+constexpr std::size_t kLine = kCacheLine / sizeof(Real);  // weights per cache line
+
 std::size_t row_stride(std::size_t demons) {
-  constexpr std::size_t kLine = 64 / sizeof(Real), kPage = 4096 / sizeof(Real);
+  constexpr std::size_t kPage = 4096 / sizeof(Real);
   const std::size_t lined = (demons + kLine - 1) / kLine * kLine;
   const std::size_t paged = (demons + kPage - 1) / kPage * kPage;
   return lined >= kPage / 2 && (paged - lined) * 16 < paged ? paged : lined;
@@ -207,7 +209,6 @@ void PredictionBank::update_trace(const SparseVector& phi, const ColumnStep* ste
 }
 
 std::size_t PredictionBank::part_begin(std::size_t part, std::size_t parts) const noexcept {
-  constexpr std::size_t kLine = 64 / sizeof(Real);
   if (part >= parts) return demons_;
   const std::size_t even = demons_ * part / parts;
   return std::min(demons_, (even + kLine / 2) / kLine * kLine);  // the nearest line boundary

@@ -93,11 +93,11 @@ class PredictionBank {
   void update_trace(const SparseVector& phi, const ColumnStep* steps);
   // Phase 2 for demons [d0, d1): δ and the weight updates. Disjoint ranges may run in parallel;
   // after each update_trace, the ranges must cover [0, D) exactly once.
+  void update_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
+                     const ColumnStep* steps, const Real* reward, const Real* z);
   // Where part `part` of `parts` near-equal demon ranges starts (part_begin(parts) = D), on a
   // cache-line boundary of the weight rows so that two threads never write one line.
   std::size_t part_begin(std::size_t part, std::size_t parts) const noexcept;
-  void update_demons(std::size_t d0, std::size_t d1, const SparseVector& phi, const SparseVector& phi_next,
-                     const ColumnStep* steps, const Real* reward, const Real* z);
 
   // Reads between steps (not between the two phases of one):
   void predict(const SparseVector& phi, Real* out) const noexcept;  // out[d] = v_dᵀφ for every demon
@@ -157,15 +157,16 @@ class PredictionBank {
   ZeroedArray<Real> v_;              // value weights (v̂ when lazy), row i at i*stride_
   ZeroedArray<Real> w_;              // correction weights (gtd only)
   SharedTrace trace_;
-  // Per-step scratch, sized at construction (no allocation per step); line-aligned so that
-  // threads writing disjoint part_begin ranges never share a cache line.
+  // Per-step scratch, sized at construction (no allocation per step). The per-demon arrays are
+  // line-aligned, so that threads writing disjoint part_begin ranges never share a cache line;
+  // the per-column ones are written in phase 1 only (one thread).
   LineAlignedVector<Real> pred_, pred_next_, delta_, ew_, wphi_, scaled_v_, scaled_w_;
-  LineAlignedVector<Real> decay_, add_;           // per column, for the trace recursion
-  LineAlignedVector<Real> follow_on_, rho_prev_;  // emphatic: F and ρ_{t-1} per column
+  std::vector<Real> decay_, add_;           // per column, for the trace recursion
+  std::vector<Real> follow_on_, rho_prev_;  // emphatic: F and ρ_{t-1} per column
   // Lazy scheme state.
   LineAlignedVector<Real> pending_v_, pending_w_;  // P_d(h) of v and w at slot h·stride_ (kRing slots)
   LineAlignedVector<Real> corr_;                   // A_d = Σ ẽ w[i,d] (gtd)
-  LineAlignedVector<Real> squares_;                // per column: Σ ẽ² over the trace (gtd)
+  std::vector<Real> squares_;                      // per column: Σ ẽ² over the trace (gtd)
   std::vector<std::uint64_t> live_slots_;    // slots that rows refer to after this step (with now's)
   std::vector<std::uint64_t> used_slots_;    // slots that rows or reports refer to during this step
 };
