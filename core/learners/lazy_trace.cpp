@@ -317,6 +317,61 @@ std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
   return below;
 }
 
+void LazyTrace::FreshMagnitudes::reset() noexcept {
+  std::fill(count, count + kSlots, 0u);
+  std::fill(used, used + kSlots, false);
+  distinct = 0;
+  overflow = false;
+}
+
+std::int32_t LazyTrace::FreshMagnitudes::slot(Real m) noexcept {
+  if (overflow) return -1;
+  if (!(m == m)) {  // NaN: no order by value
+    overflow = true;
+    return -1;
+  }
+  const auto bits = std::bit_cast<std::conditional_t<sizeof(Real) == 4, std::uint32_t, std::uint64_t>>(m);
+  std::size_t h = static_cast<std::size_t>((static_cast<std::uint64_t>(bits) * 0x9E3779B97F4A7C15ull) >> 58);
+  while (used[h] && magnitude[h] != m) h = (h + 1) & (kSlots - 1);
+  if (!used[h]) {
+    if (distinct == kMost) {
+      overflow = true;
+      return -1;
+    }
+    used[h] = true;
+    magnitude[h] = m;
+    ++distinct;
+  }
+  return static_cast<std::int32_t>(h);
+}
+
+void LazyTrace::FreshMagnitudes::count_into(LazyTrace& trace, int sign) const noexcept {
+  for (std::size_t h = 0; h < kSlots; ++h)
+    if (count[h] != 0) trace.count(bin_of(magnitude[h]), sign * static_cast<int>(count[h]));
+}
+
+Real LazyTrace::sure_loser_magnitude(int cut, std::size_t above) const {
+  // Fresh magnitudes m of the cut bin, largest first: all fresh entries of magnitude m are sure
+  // losers once `above` (entries in higher bins) plus the fresh entries larger than m reach the
+  // cap; then so are all smaller ones. Stored entries of the cut bin are not counted (safe).
+  struct Group {
+    Real magnitude;
+    std::uint32_t count;
+  };
+  Group groups[FreshMagnitudes::kMost];
+  std::size_t g = 0;
+  const FreshMagnitudes& f = fresh_magnitudes_;
+  for (std::size_t h = 0; h < FreshMagnitudes::kSlots; ++h)
+    if (f.count[h] != 0 && bin_of(f.magnitude[h]) == cut) groups[g++] = {f.magnitude[h], f.count[h]};
+  std::sort(groups, groups + g, [](const Group& a, const Group& b) { return a.magnitude > b.magnitude; });
+  std::size_t larger = above;
+  for (std::size_t k = 0; k < g; ++k) {
+    if (larger >= params_.cap) return groups[k].magnitude;
+    larger += groups[k].count;
+  }
+  return -1;
+}
+
 std::size_t LazyTrace::count_up_to(int bin) const noexcept {
   const int group = bin >> kGroupBits;
   std::size_t total = 0;

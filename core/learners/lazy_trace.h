@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <climits>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -80,6 +81,19 @@ class LazyTrace {
   // add(first + b, values[b]) for b < count: one contiguous row (an actor's A actions).
   template <class L>
   void add_row(Index first, Index count, const Real* values, L& listener);
+  // The add_row calls of a Gibbs actor's gradient, ∇log π = x([b = A] − π_b): for every entry
+  // k of rows, add_row(rows_k.index·actions, actions, (c·rows_k.value)·g[b]). Exactly what those
+  // calls give (values, order of entries, evictions), but a fresh entry that settle()'s cap is
+  // sure to evict is never staged: a first pass applies the adds to stored entries and counts
+  // the fresh ones into the histogram, which locates the cut bin over all entries; the second
+  // pass stages only the fresh entries that can survive: those below the cut bin, and those in
+  // it with more than cap entries known to be larger (bins above, larger fresh magnitudes), are
+  // sure losers. (In Off-PAC most of the 12·|ψ| fresh entries are.) Their
+  // listener.dropped() comes in the second pass, not in settle(). Without that shortcut (a
+  // replacing trace, entries staged earlier in the step, stored entries that the threshold may
+  // drop, a row twice) it stages everything, as add_row does.
+  template <class L>
+  void add_gradient_rows(const SparseVector& rows, Index actions, Real c, const Real* g, L& listener);
   // The learners' fused pass: for each entry k of phi, i = index_k·stride + offset: flushes
   // i, calls visit(i, x_k, change) with its weights exact and old (change: stored value before
   // and after), having added c·x_k to e_i. With c = 0 (accumulating) nothing is added and
@@ -131,6 +145,7 @@ class LazyTrace {
 
  private:
   static constexpr std::int32_t kAbsent = -1;        // slot_: not stored; <= -2: staged entry -2 - slot
+  static constexpr std::int32_t kCounted = INT32_MIN; // slot_, inside add_gradient_rows: fresh, counted, not staged
   static constexpr int kBinBits = 12;                // histogram of 4096 logarithmic bins
   static constexpr int kBins = 1 << kBinBits;
   static constexpr int kGroupBits = 6;               // bins are summed in groups of 64 for fast scans
@@ -149,6 +164,8 @@ class LazyTrace {
   static constexpr int kLevels = sizeof(Real) == 4 ? 2 : 5;  // digit levels below the bin
   void count(int bin, int delta) noexcept;     // histogram update
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
+  template <class L>
+  void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
   int lowest_bin_reaching(std::size_t rank) const noexcept;  // smallest b with #entries in bins <= b >= rank
   std::size_t count_up_to(int bin) const noexcept;           // #entries in bins <= bin
   void remove_at(std::size_t position) noexcept;  // swap-remove, keeping slot_ and the histogram right
@@ -186,6 +203,25 @@ class LazyTrace {
   std::vector<Candidate> candidates_;   // reused; no allocation per step
   std::vector<std::uint32_t> doomed_;   // positions to remove, ascending (reused)
   std::vector<std::uint32_t> merged_;   // scratch for merging doomed_ lists
+  // add_gradient_rows: counts of the fresh entries' distinct magnitudes (an actor's rows share
+  // a few dozen values x·g_b), so that fresh entries inside the cut bin can be sure losers too.
+  struct FreshMagnitudes {
+    static constexpr std::size_t kMost = 32, kSlots = 64;  // distinct magnitudes counted; table size
+    Real magnitude[kSlots];
+    std::uint32_t count[kSlots];  // fresh entries of each magnitude
+    bool used[kSlots];            // slot holds a magnitude (possibly with count 0)
+    std::size_t distinct = 0;
+    bool overflow = false;  // more than kMost distinct (or a NaN): not used
+    void reset() noexcept;
+    std::int32_t slot(Real m) noexcept;  // m's slot (added when new), or -1 on overflow
+    void count_into(LazyTrace& trace, int sign) const noexcept;  // ± every count into trace's histogram
+  };
+  FreshMagnitudes fresh_magnitudes_;
+  std::vector<std::int32_t> action_slots_;  // per action: the slot of |x·g_b| for the current x
+  std::vector<Real> action_values_;         // per action: x·g_b in stored units, for the current x
+  std::vector<std::uint8_t> action_drops_;  // per action: those fresh entries are sure losers
+  // The largest fresh magnitude in the cut bin whose entries are sure losers, or -1.
+  Real sure_loser_magnitude(int cut, std::size_t above) const;
   Real scale_ = 1;
   Real inverse_scale_ = 1;              // 1 / scale_
   Real dead_below_ = 0;                 // threshold / scale_: untouched entries with |stored| below it are dead
@@ -451,17 +487,126 @@ void LazyTrace::add_row(Index first, Index count, const Real* values, L& listene
     staged_index_.reserve(2 * (staged_index_.size() + count));
     staged_value_.reserve(2 * (staged_index_.size() + count));
   }
-  const bool accumulating = params_.kind == TraceKind::accumulating;
-  for (Index b = 0; b < count; ++b) {
-    if (slots[b] == kAbsent) {  // the common case for an actor: a new entry, staged
-      if (values[b] == 0 && accumulating) continue;
-      slots[b] = -2 - static_cast<std::int32_t>(staged_index_.size());
-      staged_index_.push_back(first + b);
-      staged_value_.push_back(values[b] * inverse_scale_);
-    } else {
-      add(first + b, values[b], listener);
+  for (Index b = 0; b < count; ++b) add_to_row(first + b, slots[b], values[b], listener);
+}
+
+template <class L>
+[[gnu::always_inline]] inline void LazyTrace::add_to_row(Index i, std::int32_t& slot, Real value, L& listener) {
+  if (slot == kAbsent) {  // the common case for an actor: a new entry, staged
+    if (value == 0 && params_.kind == TraceKind::accumulating) return;
+    slot = -2 - static_cast<std::int32_t>(staged_index_.size());
+    staged_index_.push_back(i);
+    staged_value_.push_back(value * inverse_scale_);
+  } else {
+    add(i, value, listener);
+  }
+}
+
+template <class L>
+void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real c, const Real* g, L& listener) {
+  const Index* idx = rows.indices();
+  const Real* val = rows.values();
+  const std::size_t n = rows.size();
+  const bool may_filter = params_.kind == TraceKind::accumulating && staged_index_.empty() &&
+                          (params_.threshold == 0 || count_up_to(bin_of(dead_below_)) == 0);
+  if (!may_filter) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const Real x = c * val[k];
+      const Index first = idx[k] * actions;
+      for (Index b = 0; b < actions; ++b) add_to_row(first + b, slot_[first + b], x * g[b], listener);
+    }
+    return;
+  }
+  if (action_slots_.size() < actions) {
+    action_slots_.resize(actions);
+    action_values_.resize(actions);
+    action_drops_.resize(actions);
+  }
+  // Pass 1: stored entries take their adds; fresh ones are marked and counted by distinct
+  // magnitude (rows with the same x share the magnitudes |x·g_b|: computed once per x).
+  std::size_t fresh = 0;
+  bool repeated = false;
+  FreshMagnitudes& magnitudes = fresh_magnitudes_;
+  magnitudes.reset();
+  std::int32_t* action_slot = action_slots_.data();
+  Real slots_x = 0;  // the x that action_slot holds (0 needs none: it stores nothing)
+  for (std::size_t k = 0; k < n; ++k) {
+    const Real x = c * val[k];
+    const Index first = idx[k] * actions;
+    std::int32_t* slots = slot_.data() + first;
+    if (x != slots_x && !magnitudes.overflow) {
+      for (Index b = 0; b < actions; ++b) action_slot[b] = magnitudes.slot(std::abs(x * g[b] * inverse_scale_));
+      slots_x = x;
+    }
+    for (Index b = 0; b < actions; ++b) {
+      const Real v = x * g[b];
+      const std::int32_t s = slots[b];
+      if (s >= 0) {
+        add(first + b, v, listener);
+      } else if (v != 0) {  // accumulating: an absent entry plus 0 stays absent
+        if (s == kAbsent) {
+          slots[b] = kCounted;
+          if (!magnitudes.overflow) ++magnitudes.count[action_slot[b]];
+          ++fresh;
+        } else {
+          repeated = true;  // a row seen twice: its value is a sum, its count wrong
+        }
+      }
     }
   }
+  // The cut over all entries: the fresh ones join the histogram for the count, then leave it
+  // again (settle() bins what is staged). Without the counts, everything is staged.
+  const std::size_t total = index_.size() + fresh;
+  int keep_from = -1;        // fresh entries in lower bins are sure losers
+  Real drop_up_to = -1;      // and so are those of bin keep_from up to this magnitude
+  if (!repeated && !magnitudes.overflow && total > params_.cap) {
+    magnitudes.count_into(*this, +1);
+    keep_from = lowest_bin_reaching(total - params_.cap);
+    drop_up_to = sure_loser_magnitude(keep_from, total - count_up_to(keep_from));
+    magnitudes.count_into(*this, -1);
+  }
+  // Pass 2, in the same order as add_row: fresh entries staged, or dropped as sure losers
+  // (decided once per x and action).
+  std::size_t dropped = 0;
+  Real* action_value = action_values_.data();
+  std::uint8_t* action_drop = action_drops_.data();
+  bool decided = false;
+  Real decided_x = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Real x = c * val[k];
+    const Index first = idx[k] * actions;
+    std::int32_t* slots = slot_.data() + first;
+    if (!decided || x != decided_x) {
+      for (Index b = 0; b < actions; ++b) {
+        const Real value = x * g[b] * inverse_scale_;
+        action_value[b] = value;
+        const int bin = bin_of(value);
+        action_drop[b] = bin < keep_from || (bin == keep_from && std::abs(value) <= drop_up_to);
+      }
+      decided = true;
+      decided_x = x;
+    }
+    for (Index b = 0; b < actions; ++b) {
+      const std::int32_t s = slots[b];
+      if (s >= 0 || s == kAbsent) continue;  // added in pass 1, or nothing to store
+      const Real v = x * g[b];
+      if (s != kCounted) {  // staged earlier in this pass (a repeated row): accumulates
+        add_unstored(first + b, s, v, v * inverse_scale_);
+        continue;
+      }
+      if (v == 0) continue;  // a repeated row whose later occurrence is the counted one
+      if (action_drop[b]) {
+        slots[b] = kAbsent;
+        listener.dropped(first + b, action_value[b]);  // never stored: nothing pending
+        ++dropped;
+        continue;
+      }
+      slots[b] = -2 - static_cast<std::int32_t>(staged_index_.size());
+      staged_index_.push_back(first + b);
+      staged_value_.push_back(action_value[b]);
+    }
+  }
+  evictions_ += dropped;
 }
 
 template <class L>

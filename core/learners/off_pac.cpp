@@ -111,11 +111,9 @@ void OffPAC::actor_step(const SparseVector& psi, Index action, Real delta, const
   const Index A = params_.actions;
   actor_.decay(rho_ * actor_decay(t));
   if (rho_ != 0) {
-    for (std::size_t k = 0; k < psi.size(); ++k) {
-      const Real x = rho_ * psi.value(k);
-      for (Index b = 0; b < A; ++b) gradient_[b] = x * ((b == action ? Real(1) : Real(0)) - pi_[b]);
-      actor_.add_row(state_action_index(psi.index(k), 0, A), A, gradient_.data());
-    }
+    for (Index b = 0; b < A; ++b) gradient_[b] = (b == action ? Real(1) : Real(0)) - pi_[b];
+    // Row k gets (ρ·ψ_k)·gradient_ at state_action_index(ψ_k.index, 0, A) = ψ_k.index·A.
+    actor_.add_gradient_rows(psi, A, rho_, gradient_.data());
   }
   actor_.settle();
   actor_.update(delta);  // u += α_u δ eᵘ

@@ -82,7 +82,7 @@ class OffPAC {
   TracedWeights critic_;     // v, w and eᵛ, with deferred trace updates
   TracedWeights actor_;      // u and eᵘ, likewise
   std::vector<Real> pi_;        // π(·|S_t), A entries (scratch, no allocation per step)
-  std::vector<Real> gradient_;  // one feature's row of ∇log π, A entries (scratch)
+  std::vector<Real> gradient_;  // [b = A] − π(b|S_t) for each action b: ∇log π per unit of ψ (scratch)
   Real rho_ = 0;
 
  public:

@@ -69,6 +69,9 @@ class TracedWeights {
   void decay(Real factor) { Listener l = listener(); e_.decay(factor, l); }  // e = factor·e
   void add(Index i, Real value);                 // e_i += value (or = value, replacing); keeps E, Q
   void add_row(Index first, Index count, const Real* values);  // add(first + b, values[b]) for b < count
+  // add_row(rows_k.index·count, count, (c·rows_k.value)·g[b]) for every entry k of rows (an
+  // actor's gradient rows; LazyTrace::add_gradient_rows, which stages no sure losers).
+  void add_gradient_rows(const SparseVector& rows, Index count, Real c, const Real* g);
   void settle() { Listener l = listener(); e_.settle(l); }        // threshold and cap
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
@@ -186,6 +189,18 @@ inline void TracedWeights::add_row(Index first, Index count, const Real* values)
   }
   Listener l = listener();
   e_.add_row(first, count, values, l);
+}
+
+inline void TracedWeights::add_gradient_rows(const SparseVector& rows, Index count, Real c, const Real* g) {
+  if (with_correction_) {  // E and Q need each change: entry by entry
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const Real x = c * rows.value(k);
+      for (Index b = 0; b < count; ++b) add(rows.index(k) * count + b, x * g[b]);
+    }
+    return;
+  }
+  Listener l = listener();
+  e_.add_gradient_rows(rows, count, c, g, l);
 }
 
 inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) const {

@@ -219,6 +219,92 @@ struct RecordingListener {
   void cleared() {}
 };
 
+// Records the listener calls of add_gradient_rows and settle: flushes in order, drops counted.
+struct CountingListener {
+  std::vector<std::pair<Index, double>> flushes;
+  std::size_t drops = 0;
+  void flush(Index i, double pending) { flushes.emplace_back(i, pending); }
+  void dropped(Index, Real) { ++drops; }
+  void rescaled(Real) {}
+  void cleared() {}
+};
+
+// add_gradient_rows against the add_row calls it stands for, over actor-like steps far above
+// the cap (so that its shortcut drops most fresh entries): the same packed entries in the same
+// order, the same pending updates, flushes and evictions. Some steps repeat a row or have
+// zero values (no shortcut, or entries skipped). Returns how many fresh entries the shortcut
+// dropped before settle().
+std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t seed) {
+  constexpr Index kStates = 300, kActions = 12;
+  constexpr std::size_t kCap = 400;
+  LazyTrace rows(kStates * kActions, params(kCap, threshold, kind));
+  LazyTrace gradient(kStates * kActions, params(kCap, threshold, kind));
+  CountingListener by_rows, by_gradient;
+  Rng rng(seed);
+  const Real factors[] = {0.5, 0.25, 1, 0.125, 0.75, 0};
+  SparseVector psi(100);
+  std::vector<Real> g(kActions), row(kActions);
+  std::vector<bool> used(kStates);
+  std::size_t shortcut_drops = 0;
+  for (int t = 0; t < 400; ++t) {
+    psi.clear();
+    used.assign(kStates, false);
+    const Index features = static_cast<Index>(40 + rng.below(50));
+    for (Index f = 0; f < features; ++f) {
+      const Index state = static_cast<Index>(rng.below(kStates));
+      if (used[state] && t % 7 != 0) continue;  // every 7th step may repeat a row
+      used[state] = true;
+      const Real x = rng.bernoulli(0.05) ? Real(0) : (rng.bernoulli(0.8) ? Real(1) : Real(0.5));
+      psi.push(state, x);
+    }
+    const Index action = static_cast<Index>(rng.below(kActions));
+    for (Index b = 0; b < kActions; ++b)
+      g[b] = (b == action ? Real(1) : Real(0)) - static_cast<Real>(rng.below(9)) / 64;  // π_b dyadic, some 0
+    const Real c = t % 5 == 0 ? Real(1.5) : Real(1);
+    const Real factor = factors[rng.below(6)];
+    rows.decay(factor, by_rows);
+    gradient.decay(factor, by_gradient);
+    for (std::size_t k = 0; k < psi.size(); ++k) {
+      for (Index b = 0; b < kActions; ++b) row[b] = (c * psi.value(k)) * g[b];
+      rows.add_row(psi.index(k) * kActions, kActions, row.data(), by_rows);
+    }
+    const std::size_t drops_before = by_gradient.drops;
+    gradient.add_gradient_rows(psi, kActions, c, g.data(), by_gradient);
+    shortcut_drops += by_gradient.drops - drops_before;
+    rows.settle(by_rows);
+    gradient.settle(by_gradient);
+    const double a = 0.01 * static_cast<double>(1 + rng.below(4));
+    rows.accumulate(a);
+    gradient.accumulate(a);
+    if (t % 3 == 0) {
+      rows.flush_all(by_rows);
+      gradient.flush_all(by_gradient);
+    }
+    EXPECT_EQ(gradient.size(), rows.size()) << "step " << t;
+    if (gradient.size() != rows.size()) return 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const Index i = rows.indices()[k];
+      if (gradient.indices()[k] != i || gradient.stored()[k] != rows.stored()[k] ||
+          gradient.pending(i) != rows.pending(i)) {
+        ADD_FAILURE() << "step " << t << " entry " << k << ": index " << gradient.indices()[k] << " vs " << i
+                      << ", stored " << gradient.stored()[k] << " vs " << rows.stored()[k];
+        return 0;
+      }
+    }
+    EXPECT_EQ(gradient.scale(), rows.scale());
+  }
+  EXPECT_EQ(gradient.evictions(), rows.evictions());
+  EXPECT_EQ(by_gradient.flushes, by_rows.flushes);
+  EXPECT_EQ(by_gradient.drops, by_rows.drops);
+  return shortcut_drops;
+}
+
+TEST(LazyTrace, GradientRowsMatchRowByRowAdds) {
+  EXPECT_GT(compare_gradient_rows(TraceKind::accumulating, 0, 11), 50000u);     // the shortcut at work
+  EXPECT_GT(compare_gradient_rows(TraceKind::accumulating, 1e-3, 12), 10000u);  // with a threshold
+  EXPECT_EQ(compare_gradient_rows(TraceKind::replacing, 0, 13), 0u);            // replacing: no shortcut
+}
+
 TEST(LazyTrace, FlushAllAppliesEachPendingUpdateOnce) {
   LazyTrace e(10, params(100, 0));
   RecordingListener l;
