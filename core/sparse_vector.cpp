@@ -20,12 +20,7 @@ void SparseVector::copy_from(const SparseVector& other) {
     value_[k] = other.value_[k];
   }
   size_ = other.size_;
-}
-
-Index SparseVector::max_index() const noexcept {
-  Index m = 0;
-  for (std::size_t k = 0; k < size_; ++k) m = index_[k] > m ? index_[k] : m;
-  return m;
+  max_index_ = other.max_index_;
 }
 
 Real SparseVector::dot(const Real* weights) const noexcept {

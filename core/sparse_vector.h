@@ -14,13 +14,17 @@ class SparseVector {
  public:
   explicit SparseVector(std::size_t capacity = 0);  // capacity: most entries it will hold
 
-  void clear() noexcept { size_ = 0; }                 // no entries; keeps the capacity
+  void clear() noexcept {                              // no entries; keeps the capacity
+    size_ = 0;
+    max_index_ = 0;
+  }
   // Appends; throws std::length_error past capacity. Inline: tile coding calls it per tile.
   void push(Index index, Real value = Real(1)) {
     if (size_ == index_.size()) throw_full();
     index_[size_] = index;
     value_[size_] = value;
     ++size_;
+    max_index_ = index > max_index_ ? index : max_index_;
   }
   void copy_from(const SparseVector& other);           // same entries; throws if other is larger than capacity
 
@@ -31,7 +35,8 @@ class SparseVector {
   Real value(std::size_t k) const noexcept { return value_[k]; }   // k-th stored value
   const Index* indices() const noexcept { return index_.data(); }
   const Real* values() const noexcept { return value_.data(); }
-  Index max_index() const noexcept;  // largest stored index (0 when empty); for bounds checks
+  // Largest stored index (0 when empty), kept by push(): the learners' bounds checks cost O(1).
+  Index max_index() const noexcept { return max_index_; }
 
   Real dot(const Real* weights) const noexcept;                    // sum_k weights[index_k] * value_k
   void add_scaled_to(Real scale, Real* weights) const noexcept;    // weights[index_k] += scale * value_k
@@ -42,6 +47,7 @@ class SparseVector {
   std::vector<Index> index_;  // capacity-sized; the first size_ entries are live
   std::vector<Real> value_;   // values aligned with index_
   std::size_t size_ = 0;      // live entries
+  Index max_index_ = 0;       // largest live index (0 when empty)
 };
 
 }  // namespace horde

@@ -2,8 +2,10 @@
 // (decay, threshold drop, cap keeping the largest magnitudes, ties to the lower index) but
 // organised so that a learner's step costs O(active features), not O(trace entries):
 //  - decay is O(1): entries are stored as e_i = scale · stored_i and decay multiplies `scale`
-//    (stored values are renormalised when scale leaves [2^-12, 2^12], which also bounds the
-//    cancellation in S − mark below to ~2^12 ulps of S: ~1e-12 relative in double, far below float);
+//    (stored values are renormalised when scale leaves [2^-R, 2^R], which also bounds the
+//    cancellation in S − mark below to ~2^R ulps of S (a double): R = 24 in the float build, an
+//    error of ~2^-29 relative, below float's 2^-24, and a renormalisation only every ~37 steps at
+//    γλ = 0.64; R = 12 in the double build, ~1e-12 relative);
 //  - the weight update θ += a·e is O(1) too: accumulate(a) adds a·scale to a running sum S,
 //    and each entry remembers S when its weights were last brought up to date (its mark), so
 //    θ_i lags the truth by α·stored_i·(S − mark_i) (its "pending" update). A listener (the
@@ -152,6 +154,8 @@ class LazyTrace {
   static constexpr int kGroups = kBins >> kGroupBits;
   static constexpr int kSubBins = 2048;              // histogram of one digit inside the cut bin
   static constexpr std::uint64_t kResetEvery = 4096; // steps between resets of S (bounds its growth)
+  // Renormalise when scale leaves [kLowestScale, 1 / kLowestScale] (see the top of this file).
+  static constexpr Real kLowestScale = sizeof(Real) == 4 ? Real(0x1p-24) : Real(0x1p-12);
 
   struct Candidate {      // an entry of the cut bin
     Real magnitude;       // |stored|
@@ -170,6 +174,8 @@ class LazyTrace {
   std::size_t count_up_to(int bin) const noexcept;           // #entries in bins <= bin
   void remove_at(std::size_t position) noexcept;  // swap-remove, keeping slot_ and the histogram right
   void insert_staged(std::size_t k);               // staged entry k joins the packed arrays
+  template <class L>
+  void replace_with_staged(std::size_t position, std::size_t k, L& listener);  // the entry at position leaves, staged k (counted) takes its place
   void clear_storage() noexcept;                   // empties everything (pending updates already flushed)
   void renormalise_storage() noexcept;             // stored *= scale, scale = 1, marks = S = 0
   void select_dead();                              // doomed_ = untouched entries below the threshold
@@ -397,7 +403,7 @@ void LazyTrace::decay(Real factor, L& listener) {
     return;
   }
   scale_ *= factor;
-  if (scale_ < Real(0x1p-12) || scale_ > Real(0x1p12)) {
+  if (scale_ < kLowestScale || scale_ > 1 / kLowestScale) {
     const Real by = scale_;
     reset_accumulator(listener);
     renormalise_storage();
@@ -624,20 +630,43 @@ void LazyTrace::remove_doomed(L& listener) {
 }
 
 template <class L>
+void LazyTrace::replace_with_staged(std::size_t position, std::size_t k, L& listener) {
+  const Index gone = index_[position];
+  const Real gone_value = stored_[position];
+  if (mark_[position] != accumulated_)
+    listener.flush(gone, static_cast<double>(gone_value) * (accumulated_ - mark_[position]));
+  listener.dropped(gone, gone_value);
+  count(bin_of(gone_value), -1);
+  slot_[gone] = kAbsent;
+  const Index i = staged_index_[k];
+  slot_[i] = static_cast<std::int32_t>(position);
+  index_[position] = i;
+  stored_[position] = staged_value_[k];
+  mark_[position] = accumulated_;
+  touched_[position] = step_;
+}
+
+template <class L>
 void LazyTrace::settle(L& listener) {
   select_dead();
   remove_doomed(listener);
   const bool over_cap = index_.size() + staged_index_.size() > params_.cap;
   if (over_cap) {
     select_evictions();
-    remove_doomed(listener);
+    // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
+    // and an append per pair; evictions left over are removed from the highest place down.
+    std::size_t reused = 0;
     for (std::size_t k = 0; k < staged_index_.size(); ++k) {
-      if (staged_bin_[k] >= 0) {
-        insert_staged(k);
-      } else {
+      if (staged_bin_[k] < 0) {
         listener.dropped(staged_index_[k], staged_value_[k]);  // never stored: nothing pending
+      } else if (reused < doomed_.size()) {
+        replace_with_staged(doomed_[reused++], k, listener);
+      } else {
+        insert_staged(k);
       }
     }
+    doomed_.erase(doomed_.begin(), doomed_.begin() + static_cast<std::ptrdiff_t>(reused));
+    remove_doomed(listener);
   } else {
     for (std::size_t k = 0; k < staged_index_.size(); ++k) {
       count(bin_of(staged_value_[k]), +1);

@@ -31,6 +31,22 @@ TEST(SparseVector, PushPastCapacityThrowsAndClearKeepsCapacity) {
   EXPECT_EQ(v.index(0), 7u);
 }
 
+TEST(SparseVector, MaxIndexFollowsPushClearAndCopy) {
+  SparseVector v(4), copy(4);
+  EXPECT_EQ(v.max_index(), 0u);
+  v.push(9);
+  v.push(2);  // smaller than the largest so far: the maximum stays
+  EXPECT_EQ(v.max_index(), 9u);
+  copy.copy_from(v);
+  EXPECT_EQ(copy.max_index(), 9u);
+  v.clear();  // a shorter vector after clear() must not keep the old maximum
+  EXPECT_EQ(v.max_index(), 0u);
+  v.push(4);
+  EXPECT_EQ(v.max_index(), 4u);
+  copy.copy_from(v);
+  EXPECT_EQ(copy.max_index(), 4u);
+}
+
 TEST(SparseVector, CopyFromRejectsTooManyEntries) {
   SparseVector big(3), small(2);
   big.push(1);
