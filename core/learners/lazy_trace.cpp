@@ -317,6 +317,27 @@ std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
   return below;
 }
 
+void LazyTrace::stage_gradient_rows_in_full(const SparseVector& rows, Index actions, Real c, const Real* g) {
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Real x = c * rows.value(k);
+    const Index first = rows.index(k) * actions;
+    for (Index b = 0; b < actions; ++b) {
+      std::int32_t& slot = slot_[first + b];
+      if (slot >= 0) continue;  // added in the first pass
+      if (slot == kCounted) slot = kAbsent;
+      const Real v = x * g[b];
+      if (slot == kAbsent) {
+        if (v == 0) continue;  // accumulating: an absent entry plus 0 stays absent
+        slot = -2 - static_cast<std::int32_t>(staged_index_.size());
+        staged_index_.push_back(first + b);
+        staged_value_.push_back(v * inverse_scale_);
+      } else {
+        add_unstored(first + b, slot, v, v * inverse_scale_);  // staged by an earlier row: accumulates
+      }
+    }
+  }
+}
+
 void LazyTrace::FreshMagnitudes::reset() noexcept {
   std::fill(count, count + kSlots, 0u);
   std::fill(used, used + kSlots, false);

@@ -170,6 +170,13 @@ class LazyTrace {
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
+  static constexpr Index kMostRowActions = 32;  // add_gradient_rows' shortcut: a row's slots fit a 32-bit mask
+  // Bits b < actions of a row of slots: stored (slot >= 0) and fresh (kAbsent, or kCounted too when with_counted).
+  static void row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
+                        std::uint32_t& fresh) noexcept;
+  // add_gradient_rows' second pass for rows that repeat: the stored entries have their adds;
+  // every fresh entry (absent or kCounted) is staged or, when staged already, accumulates.
+  void stage_gradient_rows_in_full(const SparseVector& rows, Index actions, Real c, const Real* g);
   int lowest_bin_reaching(std::size_t rank) const noexcept;  // smallest b with #entries in bins <= b >= rank
   std::size_t count_up_to(int bin) const noexcept;           // #entries in bins <= bin
   void remove_at(std::size_t position) noexcept;  // swap-remove, keeping slot_ and the histogram right
@@ -225,7 +232,6 @@ class LazyTrace {
   FreshMagnitudes fresh_magnitudes_;
   std::vector<std::int32_t> action_slots_;  // per action: the slot of |x·g_b| for the current x
   std::vector<Real> action_values_;         // per action: x·g_b in stored units, for the current x
-  std::vector<std::uint8_t> action_drops_;  // per action: those fresh entries are sure losers
   // The largest fresh magnitude in the cut bin whose entries are sure losers, or -1.
   Real sure_loser_magnitude(int cut, std::size_t above) const;
   Real scale_ = 1;
@@ -514,6 +520,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   const Real* val = rows.values();
   const std::size_t n = rows.size();
   const bool may_filter = params_.kind == TraceKind::accumulating && staged_index_.empty() &&
+                          actions <= kMostRowActions &&
                           (params_.threshold == 0 || count_up_to(bin_of(dead_below_)) == 0);
   if (!may_filter) {
     for (std::size_t k = 0; k < n; ++k) {
@@ -526,46 +533,64 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   if (action_slots_.size() < actions) {
     action_slots_.resize(actions);
     action_values_.resize(actions);
-    action_drops_.resize(actions);
   }
-  // Pass 1: stored entries take their adds; fresh ones are marked and counted by distinct
-  // magnitude (rows with the same x share the magnitudes |x·g_b|: computed once per x).
+  if (staged_index_.capacity() < n * actions) {  // rare: beyond the reserved room
+    staged_index_.reserve(n * actions);
+    staged_value_.reserve(n * actions);
+  }
+  // Pass 1: stored entries take their adds; fresh ones are only counted, by distinct magnitude
+  // (rows with the same x share the magnitudes |x·g_b|: looked up once per x). Each row's
+  // lowest fresh slot is marked kCounted, so that a row seen twice is noticed.
   std::size_t fresh = 0;
   bool repeated = false;
   FreshMagnitudes& magnitudes = fresh_magnitudes_;
   magnitudes.reset();
   std::int32_t* action_slot = action_slots_.data();
-  Real slots_x = 0;  // the x that action_slot holds (0 needs none: it stores nothing)
+  const std::uint32_t row_bits = actions == 32 ? ~0u : (1u << actions) - 1;
+  bool looked_up = false;
+  Real slots_x = 0;          // the x that action_slot and nonzero hold
+  std::uint32_t nonzero = 0; // bit b: x·g_b != 0 (accumulating: an absent entry plus 0 stays absent)
   for (std::size_t k = 0; k < n; ++k) {
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
-    if (x != slots_x && !magnitudes.overflow) {
-      for (Index b = 0; b < actions; ++b) action_slot[b] = magnitudes.slot(std::abs(x * g[b] * inverse_scale_));
+    if (!looked_up || !(x == slots_x)) {
+      nonzero = 0;
+      for (Index b = 0; b < actions; ++b) {
+        const Real v = x * g[b];
+        if (v == 0) continue;
+        nonzero |= 1u << b;
+        action_slot[b] = magnitudes.slot(std::abs(v * inverse_scale_));
+      }
+      looked_up = true;
       slots_x = x;
     }
-    for (Index b = 0; b < actions; ++b) {
-      const Real v = x * g[b];
-      const std::int32_t s = slots[b];
-      if (s >= 0) {
-        add(first + b, v, listener);
-      } else if (v != 0) {  // accumulating: an absent entry plus 0 stays absent
-        if (s == kAbsent) {
-          slots[b] = kCounted;
-          if (!magnitudes.overflow) ++magnitudes.count[action_slot[b]];
-          ++fresh;
-        } else {
-          repeated = true;  // a row seen twice: its value is a sum, its count wrong
-        }
-      }
+    std::uint32_t stored_bits, fresh_bits;
+    row_masks(slots, actions, false, stored_bits, fresh_bits);
+    if (row_bits & ~(stored_bits | fresh_bits)) repeated = true;  // a kCounted mark: the row came before
+    for (std::uint32_t m = stored_bits; m != 0; m &= m - 1) {
+      const Index b = static_cast<Index>(std::countr_zero(m));
+      add(first + b, x * g[b], listener);
     }
+    fresh_bits &= nonzero;
+    if (fresh_bits == 0) continue;
+    // (Counted bit by bit: without -mpopcnt, std::popcount is a library call.)
+    for (std::uint32_t m = fresh_bits; m != 0; m &= m - 1) {
+      ++fresh;
+      if (!magnitudes.overflow) ++magnitudes.count[action_slot[std::countr_zero(m)]];
+    }
+    slots[std::countr_zero(fresh_bits)] = kCounted;
+  }
+  if (repeated) {  // values are sums and the counts are wrong: stage everything, as add_row does
+    stage_gradient_rows_in_full(rows, actions, c, g);
+    return;
   }
   // The cut over all entries: the fresh ones join the histogram for the count, then leave it
   // again (settle() bins what is staged). Without the counts, everything is staged.
   const std::size_t total = index_.size() + fresh;
   int keep_from = -1;        // fresh entries in lower bins are sure losers
   Real drop_up_to = -1;      // and so are those of bin keep_from up to this magnitude
-  if (!repeated && !magnitudes.overflow && total > params_.cap) {
+  if (!magnitudes.overflow && total > params_.cap) {
     magnitudes.count_into(*this, +1);
     keep_from = lowest_bin_reaching(total - params_.cap);
     drop_up_to = sure_loser_magnitude(keep_from, total - count_up_to(keep_from));
@@ -575,44 +600,66 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   // (decided once per x and action).
   std::size_t dropped = 0;
   Real* action_value = action_values_.data();
-  std::uint8_t* action_drop = action_drops_.data();
   bool decided = false;
   Real decided_x = 0;
+  std::uint32_t drops = 0;  // bit b: fresh entries of action b are sure losers, for decided_x
   for (std::size_t k = 0; k < n; ++k) {
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
-    if (!decided || x != decided_x) {
+    if (!decided || !(x == decided_x)) {
+      nonzero = drops = 0;
       for (Index b = 0; b < actions; ++b) {
-        const Real value = x * g[b] * inverse_scale_;
+        const Real v = x * g[b];
+        const Real value = v * inverse_scale_;
         action_value[b] = value;
         const int bin = bin_of(value);
-        action_drop[b] = bin < keep_from || (bin == keep_from && std::abs(value) <= drop_up_to);
+        nonzero |= static_cast<std::uint32_t>(v != 0) << b;
+        drops |= static_cast<std::uint32_t>(bin < keep_from || (bin == keep_from && std::abs(value) <= drop_up_to)) << b;
       }
       decided = true;
       decided_x = x;
     }
-    for (Index b = 0; b < actions; ++b) {
-      const std::int32_t s = slots[b];
-      if (s >= 0 || s == kAbsent) continue;  // added in pass 1, or nothing to store
-      const Real v = x * g[b];
-      if (s != kCounted) {  // staged earlier in this pass (a repeated row): accumulates
-        add_unstored(first + b, s, v, v * inverse_scale_);
-        continue;
-      }
-      if (v == 0) continue;  // a repeated row whose later occurrence is the counted one
-      if (action_drop[b]) {
-        slots[b] = kAbsent;
-        listener.dropped(first + b, action_value[b]);  // never stored: nothing pending
-        ++dropped;
-        continue;
-      }
+    std::uint32_t stored_bits, fresh_bits;
+    row_masks(slots, actions, true, stored_bits, fresh_bits);
+    fresh_bits &= nonzero;
+    if (fresh_bits == 0) continue;
+    slots[std::countr_zero(fresh_bits)] = kAbsent;  // the row's mark from pass 1
+    for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {
+      const Index b = static_cast<Index>(std::countr_zero(m));
       slots[b] = -2 - static_cast<std::int32_t>(staged_index_.size());
       staged_index_.push_back(first + b);
       staged_value_.push_back(action_value[b]);
     }
+    for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {
+      const Index b = static_cast<Index>(std::countr_zero(m));
+      listener.dropped(first + b, action_value[b]);  // never stored: nothing pending
+      ++dropped;
+    }
   }
   evictions_ += dropped;
+}
+
+inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
+                                 std::uint32_t& fresh) noexcept {
+  stored = fresh = 0;
+  Index b = 0;
+#if defined(__SSE2__)
+  const __m128i absent = _mm_set1_epi32(kAbsent), counted = _mm_set1_epi32(kCounted);
+  for (; b + 4 <= actions; b += 4) {
+    __m128i four;
+    std::memcpy(&four, slots + b, sizeof four);
+    stored |= static_cast<std::uint32_t>(~_mm_movemask_ps(_mm_castsi128_ps(four)) & 15) << b;  // sign bit clear
+    __m128i is_fresh = _mm_cmpeq_epi32(four, absent);
+    if (with_counted) is_fresh = _mm_or_si128(is_fresh, _mm_cmpeq_epi32(four, counted));
+    fresh |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(is_fresh))) << b;
+  }
+#endif
+  for (; b < actions; ++b) {
+    const std::int32_t s = slots[b];
+    stored |= static_cast<std::uint32_t>(s >= 0) << b;
+    fresh |= static_cast<std::uint32_t>(s == kAbsent || (with_counted && s == kCounted)) << b;
+  }
 }
 
 template <class L>

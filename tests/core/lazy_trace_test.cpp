@@ -234,8 +234,8 @@ struct CountingListener {
 // order, the same pending updates, flushes and evictions. Some steps repeat a row or have
 // zero values (no shortcut, or entries skipped). Returns how many fresh entries the shortcut
 // dropped before settle().
-std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t seed) {
-  constexpr Index kStates = 300, kActions = 12;
+std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t seed, Index kActions = 12) {
+  constexpr Index kStates = 300;
   constexpr std::size_t kCap = 400;
   LazyTrace rows(kStates * kActions, params(kCap, threshold, kind));
   LazyTrace gradient(kStates * kActions, params(kCap, threshold, kind));
@@ -303,6 +303,8 @@ TEST(LazyTrace, GradientRowsMatchRowByRowAdds) {
   EXPECT_GT(compare_gradient_rows(TraceKind::accumulating, 0, 11), 50000u);     // the shortcut at work
   EXPECT_GT(compare_gradient_rows(TraceKind::accumulating, 1e-3, 12), 10000u);  // with a threshold
   EXPECT_EQ(compare_gradient_rows(TraceKind::replacing, 0, 13), 0u);            // replacing: no shortcut
+  EXPECT_GT(compare_gradient_rows(TraceKind::accumulating, 0, 14, 5), 5000u);   // rows not a multiple of 4 wide
+  EXPECT_EQ(compare_gradient_rows(TraceKind::accumulating, 0, 15, 33), 0u);     // wider than a row mask: no shortcut
 }
 
 TEST(LazyTrace, FlushAllAppliesEachPendingUpdateOnce) {
