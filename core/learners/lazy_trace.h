@@ -170,6 +170,9 @@ class LazyTrace {
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
+  // add(i, value) for the stored entry at position k of an accumulating trace when nothing is
+  // pending and entry k cannot be dead: the same result without add()'s checks.
+  void add_to_live(std::size_t k, Real value) noexcept;
   static constexpr Index kMostRowActions = 32;  // add_gradient_rows' shortcut: a row's slots fit a 32-bit mask
   // Bits b < actions of a row of slots: stored (slot >= 0) and fresh (kAbsent, or kCounted too when with_counted).
   static void row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
@@ -538,6 +541,9 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     staged_index_.reserve(n * actions);
     staged_value_.reserve(n * actions);
   }
+  // After flush_all() (an actor's step) the stored adds need no flush; and no entry can be dead
+  // (may_filter), so add_to_live() gives what add() would.
+  const bool nothing_pending = nothing_pending_;
   // Pass 1: stored entries take their adds; fresh ones are only counted, by distinct magnitude
   // (rows with the same x share the magnitudes |x·g_b|: looked up once per x). Each row's
   // lowest fresh slot is marked kCounted, so that a row seen twice is noticed.
@@ -548,13 +554,28 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   std::int32_t* action_slot = action_slots_.data();
   const std::uint32_t row_bits = actions == 32 ? ~0u : (1u << actions) - 1;
   bool looked_up = false;
-  Real slots_x = 0;          // the x that action_slot and nonzero hold
+  Real slots_x = 0;          // the x that action_slot, nonzero and per_action hold
   std::uint32_t nonzero = 0; // bit b: x·g_b != 0 (accumulating: an absent entry plus 0 stays absent)
+  // Fresh entries per action for slots_x, folded into the magnitude counts when x changes.
+  alignas(16) std::uint32_t per_action[kMostRowActions] = {};
+  auto fold_per_action = [&] {
+    for (Index b = 0; b < actions; ++b) {
+      if (per_action[b] == 0) continue;
+      fresh += per_action[b];
+      if (!magnitudes.overflow) magnitudes.count[action_slot[b]] += per_action[b];
+      per_action[b] = 0;
+    }
+  };
+#if defined(__SSE2__)
+  const bool in_quads = actions % 4 == 0;  // rows read as SSE2 vectors of four slots
+  __m128i nonzero_lanes[kMostRowActions / 4];  // nonzero as all-ones lanes
+#endif
   for (std::size_t k = 0; k < n; ++k) {
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
     if (!looked_up || !(x == slots_x)) {
+      fold_per_action();
       nonzero = 0;
       for (Index b = 0; b < actions; ++b) {
         const Real v = x * g[b];
@@ -562,25 +583,48 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
         nonzero |= 1u << b;
         action_slot[b] = magnitudes.slot(std::abs(v * inverse_scale_));
       }
+#if defined(__SSE2__)
+      for (Index q = 0; in_quads && q < actions; q += 4) {
+        const auto lane = [&](Index b) { return -static_cast<int>((nonzero >> (q + b)) & 1); };
+        nonzero_lanes[q / 4] = _mm_set_epi32(lane(3), lane(2), lane(1), lane(0));
+      }
+#endif
       looked_up = true;
       slots_x = x;
     }
-    std::uint32_t stored_bits, fresh_bits;
-    row_masks(slots, actions, false, stored_bits, fresh_bits);
-    if (row_bits & ~(stored_bits | fresh_bits)) repeated = true;  // a kCounted mark: the row came before
+    std::uint32_t stored_bits = 0, absent_bits = 0;
+#if defined(__SSE2__)
+    if (in_quads) {  // masks and per-action counts four slots at a time
+      const __m128i absent = _mm_set1_epi32(kAbsent);
+      for (Index q = 0; q < actions; q += 4) {
+        __m128i four;
+        std::memcpy(&four, slots + q, sizeof four);
+        stored_bits |= static_cast<std::uint32_t>(~_mm_movemask_ps(_mm_castsi128_ps(four)) & 15) << q;
+        const __m128i is_absent = _mm_cmpeq_epi32(four, absent);
+        absent_bits |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(is_absent))) << q;
+        __m128i counts = _mm_load_si128(reinterpret_cast<const __m128i*>(per_action + q));
+        counts = _mm_sub_epi32(counts, _mm_and_si128(is_absent, nonzero_lanes[q / 4]));  // lanes are -1
+        _mm_store_si128(reinterpret_cast<__m128i*>(per_action + q), counts);
+      }
+    } else
+#endif
+    {
+      row_masks(slots, actions, false, stored_bits, absent_bits);
+      for (std::uint32_t m = absent_bits & nonzero; m != 0; m &= m - 1) ++per_action[std::countr_zero(m)];
+    }
+    if (row_bits & ~(stored_bits | absent_bits)) repeated = true;  // a kCounted mark: the row came before
     for (std::uint32_t m = stored_bits; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
-      add(first + b, x * g[b], listener);
+      if (nothing_pending) {
+        add_to_live(static_cast<std::size_t>(slots[b]), x * g[b]);
+      } else {
+        add(first + b, x * g[b], listener);
+      }
     }
-    fresh_bits &= nonzero;
-    if (fresh_bits == 0) continue;
-    // (Counted bit by bit: without -mpopcnt, std::popcount is a library call.)
-    for (std::uint32_t m = fresh_bits; m != 0; m &= m - 1) {
-      ++fresh;
-      if (!magnitudes.overflow) ++magnitudes.count[action_slot[std::countr_zero(m)]];
-    }
-    slots[std::countr_zero(fresh_bits)] = kCounted;
+    const std::uint32_t fresh_bits = absent_bits & nonzero;
+    if (fresh_bits != 0) slots[std::countr_zero(fresh_bits)] = kCounted;
   }
+  fold_per_action();
   if (repeated) {  // values are sums and the counts are wrong: stage everything, as add_row does
     stage_gradient_rows_in_full(rows, actions, c, g);
     return;
@@ -638,6 +682,18 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     }
   }
   evictions_ += dropped;
+}
+
+inline void LazyTrace::add_to_live(std::size_t k, Real value) noexcept {
+  const Real old = stored_[k];
+  const Real updated = old + value * inverse_scale_;  // as add() computes it
+  stored_[k] = updated;
+  touched_[k] = step_;
+  const int before = bin_of(old), after = bin_of(updated);
+  if (before != after) {
+    count(before, -1);
+    count(after, +1);
+  }
 }
 
 inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
