@@ -733,7 +733,7 @@ void LazyTrace::remove_doomed(L& listener) {
 }
 
 template <class L>
-void LazyTrace::replace_with_staged(std::size_t position, std::size_t k, L& listener) {
+[[gnu::always_inline]] inline void LazyTrace::replace_with_staged(std::size_t position, std::size_t k, L& listener) {
   const Index gone = index_[position];
   const Real gone_value = stored_[position];
   if (mark_[position] != accumulated_)
@@ -757,7 +757,8 @@ void LazyTrace::settle(L& listener) {
   if (over_cap) {
     select_evictions();
     // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
-    // and an append per pair; evictions left over are removed from the highest place down.
+    // and an append per pair. Every place is taken: before settle() at most cap entries are
+    // stored, so the survivors (cap − stored + evicted) are at least as many as the evicted.
     std::size_t reused = 0;
     for (std::size_t k = 0; k < staged_index_.size(); ++k) {
       if (staged_bin_[k] < 0) {
@@ -768,8 +769,11 @@ void LazyTrace::settle(L& listener) {
         insert_staged(k);
       }
     }
-    doomed_.erase(doomed_.begin(), doomed_.begin() + static_cast<std::ptrdiff_t>(reused));
-    remove_doomed(listener);
+    if (reused < doomed_.size()) {  // not reached (see above); kept so that the trace stays right regardless
+      doomed_.erase(doomed_.begin(), doomed_.begin() + static_cast<std::ptrdiff_t>(reused));
+      remove_doomed(listener);
+    }
+    doomed_.clear();
   } else {
     for (std::size_t k = 0; k < staged_index_.size(); ++k) {
       count(bin_of(staged_value_[k]), +1);
