@@ -167,6 +167,7 @@ class LazyTrace {
   static int digit_of(Real stored, int level) noexcept;  // level-th group of bits below the bin's: monotone inside it
   static constexpr int kLevels = sizeof(Real) == 4 ? 2 : 5;  // digit levels below the bin
   void count(int bin, int delta) noexcept;     // histogram update
+  void set_stored(std::size_t k, Real old, Real updated) noexcept;  // stored entry k: old -> updated, touched now, histogram kept
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
@@ -289,6 +290,16 @@ inline int LazyTrace::digit_of(Real stored, int level) noexcept {
 inline void LazyTrace::count(int bin, int delta) noexcept {
   bins_[static_cast<std::size_t>(bin)] += static_cast<std::uint32_t>(delta);
   groups_[static_cast<std::size_t>(bin >> kGroupBits)] += static_cast<std::uint32_t>(delta);
+}
+
+[[gnu::always_inline]] inline void LazyTrace::set_stored(std::size_t k, Real old, Real updated) noexcept {
+  stored_[k] = updated;
+  touched_[k] = step_;
+  const int before = bin_of(old), after = bin_of(updated);
+  if (before != after) {
+    count(before, -1);
+    count(after, +1);
+  }
 }
 
 inline Real LazyTrace::stored_at(Index i) const noexcept {
@@ -439,13 +450,7 @@ template <class L>
     // it restarts from the new value instead of accumulating onto the remainder.
     const bool dead = touched_[k] != step_ && std::abs(old) < dead_below_;
     const Real updated = (dead || params_.kind == TraceKind::replacing) ? delta : old + delta;
-    stored_[k] = updated;
-    touched_[k] = step_;
-    const int before = bin_of(old), after = bin_of(updated);
-    if (before != after) {
-      count(before, -1);
-      count(after, +1);
-    }
+    set_stored(k, old, updated);
     return {old, updated};
   }
   return add_unstored(i, pos, value, delta);
@@ -686,14 +691,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
 
 inline void LazyTrace::add_to_live(std::size_t k, Real value) noexcept {
   const Real old = stored_[k];
-  const Real updated = old + value * inverse_scale_;  // as add() computes it
-  stored_[k] = updated;
-  touched_[k] = step_;
-  const int before = bin_of(old), after = bin_of(updated);
-  if (before != after) {
-    count(before, -1);
-    count(after, +1);
-  }
+  set_stored(k, old, old + value * inverse_scale_);  // as add() computes it
 }
 
 inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
