@@ -279,34 +279,18 @@ std::size_t LazyTrace::refine_candidates(std::size_t from_cut) {
 }
 
 std::size_t LazyTrace::split_by_magnitude(std::size_t from_cut) {
-  // Counts per distinct magnitude in a small open-addressing table (hashed on the bits), then
-  // the cut magnitude m* from the counts in ascending order: candidates below m* are sure
-  // losers, those above it stay (erased from candidates_), the ties at m* are left for the
-  // caller to order by index: candidates_ = [sure losers | ties at m*].
-  constexpr std::size_t kSlots = 2 * kFewMagnitudes;  // a power of two, at most half full
-  struct Count {
-    Real magnitude;
-    std::uint32_t count;  // 0: empty slot
-  };
-  Count table[kSlots] = {};
-  std::size_t distinct = 0;
+  // Counts per distinct magnitude, then the cut magnitude m* from the counts in ascending
+  // order: candidates below m* are sure losers, those above it stay (erased from candidates_),
+  // the ties at m* are left for the caller to order by index: candidates_ = [sure losers | ties at m*].
+  MagnitudeCounts& table = cut_magnitudes_;
+  table.reset();
   for (const Candidate& c : candidates_) {
-    if (!(c.magnitude == c.magnitude)) return kTooManyMagnitudes;  // NaN: no order by value
-    const auto bits = std::bit_cast<std::conditional_t<sizeof(Real) == 4, std::uint32_t, std::uint64_t>>(c.magnitude);
-    std::size_t h = static_cast<std::size_t>((static_cast<std::uint64_t>(bits) * 0x9E3779B97F4A7C15ull) >> 58);
-    while (table[h].count != 0 && table[h].magnitude != c.magnitude) h = (h + 1) & (kSlots - 1);
-    if (table[h].count == 0) {
-      if (distinct == kFewMagnitudes) return kTooManyMagnitudes;
-      table[h].magnitude = c.magnitude;
-      ++distinct;
-    }
-    ++table[h].count;
+    const std::int32_t h = table.slot(c.magnitude);
+    if (h < 0) return kTooManyMagnitudes;  // too many, or a NaN (no order by value)
+    ++table.count[h];
   }
-  Count sorted[kFewMagnitudes];
-  std::size_t d = 0;
-  for (const Count& slot : table)
-    if (slot.count != 0) sorted[d++] = slot;
-  std::sort(sorted, sorted + d, [](const Count& a, const Count& b) { return a.magnitude < b.magnitude; });
+  MagnitudeCounts::Count sorted[MagnitudeCounts::kMost];
+  table.ascending(sorted);
   std::size_t below = 0, t = 0;
   while (below + sorted[t].count < from_cut) below += sorted[t++].count;  // from_cut <= candidates: t < d
   const Real cut = sorted[t].magnitude;
@@ -328,9 +312,7 @@ void LazyTrace::stage_gradient_rows_in_full(const SparseVector& rows, Index acti
       const Real v = x * g[b];
       if (slot == kAbsent) {
         if (v == 0) continue;  // accumulating: an absent entry plus 0 stays absent
-        slot = -2 - static_cast<std::int32_t>(staged_index_.size());
-        staged_index_.push_back(first + b);
-        staged_value_.push_back(v * inverse_scale_);
+        stage(first + b, slot, v * inverse_scale_);
       } else {
         add_unstored(first + b, slot, v, v * inverse_scale_);  // staged by an earlier row: accumulates
       }
@@ -338,14 +320,14 @@ void LazyTrace::stage_gradient_rows_in_full(const SparseVector& rows, Index acti
   }
 }
 
-void LazyTrace::FreshMagnitudes::reset() noexcept {
+void LazyTrace::MagnitudeCounts::reset() noexcept {
   std::fill(count, count + kSlots, 0u);
   std::fill(used, used + kSlots, false);
   distinct = 0;
   overflow = false;
 }
 
-std::int32_t LazyTrace::FreshMagnitudes::slot(Real m) noexcept {
+std::int32_t LazyTrace::MagnitudeCounts::slot(Real m) noexcept {
   if (overflow) return -1;
   if (!(m == m)) {  // NaN: no order by value
     overflow = true;
@@ -366,7 +348,15 @@ std::int32_t LazyTrace::FreshMagnitudes::slot(Real m) noexcept {
   return static_cast<std::int32_t>(h);
 }
 
-void LazyTrace::FreshMagnitudes::count_into(LazyTrace& trace, int sign) const noexcept {
+std::size_t LazyTrace::MagnitudeCounts::ascending(Count* out) const {
+  std::size_t d = 0;
+  for (std::size_t h = 0; h < kSlots; ++h)
+    if (count[h] != 0) out[d++] = {magnitude[h], count[h]};
+  std::sort(out, out + d, [](const Count& a, const Count& b) { return a.magnitude < b.magnitude; });
+  return d;
+}
+
+void LazyTrace::MagnitudeCounts::count_into(LazyTrace& trace, int sign) const noexcept {
   for (std::size_t h = 0; h < kSlots; ++h)
     if (count[h] != 0) trace.count(bin_of(magnitude[h]), sign * static_cast<int>(count[h]));
 }
@@ -375,20 +365,12 @@ Real LazyTrace::sure_loser_magnitude(int cut, std::size_t above) const {
   // Fresh magnitudes m of the cut bin, largest first: all fresh entries of magnitude m are sure
   // losers once `above` (entries in higher bins) plus the fresh entries larger than m reach the
   // cap; then so are all smaller ones. Stored entries of the cut bin are not counted (safe).
-  struct Group {
-    Real magnitude;
-    std::uint32_t count;
-  };
-  Group groups[FreshMagnitudes::kMost];
-  std::size_t g = 0;
-  const FreshMagnitudes& f = fresh_magnitudes_;
-  for (std::size_t h = 0; h < FreshMagnitudes::kSlots; ++h)
-    if (f.count[h] != 0 && bin_of(f.magnitude[h]) == cut) groups[g++] = {f.magnitude[h], f.count[h]};
-  std::sort(groups, groups + g, [](const Group& a, const Group& b) { return a.magnitude > b.magnitude; });
+  MagnitudeCounts::Count sorted[MagnitudeCounts::kMost];
   std::size_t larger = above;
-  for (std::size_t k = 0; k < g; ++k) {
-    if (larger >= params_.cap) return groups[k].magnitude;
-    larger += groups[k].count;
+  for (std::size_t k = fresh_magnitudes_.ascending(sorted); k-- > 0;) {
+    if (bin_of(sorted[k].magnitude) != cut) continue;
+    if (larger >= params_.cap) return sorted[k].magnitude;
+    larger += sorted[k].count;
   }
   return -1;
 }

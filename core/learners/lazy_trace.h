@@ -13,8 +13,8 @@
 //    before it leaves, and before a renormalisation, so nothing is ever lost; reads of θ_i
 //    either flush first or add the pending part on the fly;
 //  - entries new in a step are staged, not inserted, until settle() knows the cut: one that
-//    would be evicted at once (most of Off-PAC's 12·289 actor-gradient entries) costs only
-//    its staging; a histogram of log-magnitudes, updated where entries change, locates the
+//    would be evicted at once costs only its staging (and add_gradient_rows, an actor's adds,
+//    does not even stage most of Off-PAC's 12·289 gradient entries); a histogram of log-magnitudes, updated where entries change, locates the
 //    cut bin; only that bin is ordered (when large: split by counting its distinct magnitudes
 //    if they are few, as an actor's are, else refined by a second histogram; then
 //    nth_element on what is left), those below it go without sorting, and the stored
@@ -147,7 +147,7 @@ class LazyTrace {
 
  private:
   static constexpr std::int32_t kAbsent = -1;        // slot_: not stored; <= -2: staged entry -2 - slot
-  static constexpr std::int32_t kCounted = INT32_MIN; // slot_, inside add_gradient_rows: fresh, counted, not staged
+  static constexpr std::int32_t kCounted = INT32_MIN; // slot_, inside add_gradient_rows: a row's first fresh slot, counted, not staged
   static constexpr int kBinBits = 12;                // histogram of 4096 logarithmic bins
   static constexpr int kBins = 1 << kBinBits;
   static constexpr int kGroupBits = 6;               // bins are summed in groups of 64 for fast scans
@@ -169,6 +169,11 @@ class LazyTrace {
   void count(int bin, int delta) noexcept;     // histogram update
   void set_stored(std::size_t k, Real old, Real updated) noexcept;  // stored entry k: old -> updated, touched now, histogram kept
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
+  void stage(Index i, std::int32_t& slot, Real stored) {  // absent i (slot = slot_[i]) becomes a staged entry
+    slot = -2 - static_cast<std::int32_t>(staged_index_.size());
+    staged_index_.push_back(i);
+    staged_value_.push_back(stored);
+  }
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
   // add(i, value) for the stored entry at position k of an accumulating trace when nothing is
@@ -194,11 +199,10 @@ class LazyTrace {
   void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
   static Real lower_edge(int bin) noexcept;        // smallest |x| with bin_of(x) >= bin
   std::size_t refine_candidates(std::size_t from_cut);  // shrinks a large cut bin digit by digit; returns the sure losers
-  // Like refine_candidates when the cut bin holds at most kFewMagnitudes distinct magnitudes
-  // (an actor's fresh entries share a dozen values ρ·π(b)): returns the sure losers, or
-  // kTooManyMagnitudes (candidates_ unchanged).
+  // Like refine_candidates when the cut bin holds at most MagnitudeCounts::kMost distinct
+  // magnitudes (an actor's fresh entries share a dozen values ρ·π(b)): returns the sure
+  // losers, or kTooManyMagnitudes (candidates_ unchanged).
   std::size_t split_by_magnitude(std::size_t from_cut);
-  static constexpr std::size_t kFewMagnitudes = 32;                    // most distinct magnitudes it counts
   static constexpr std::size_t kTooManyMagnitudes = ~std::size_t{0};  // its answer beyond that
   template <class L>
   void remove_doomed(L& listener);                 // flush, report and remove doomed_ (ascending positions)
@@ -220,20 +224,27 @@ class LazyTrace {
   std::vector<Candidate> candidates_;   // reused; no allocation per step
   std::vector<std::uint32_t> doomed_;   // positions to remove, ascending (reused)
   std::vector<std::uint32_t> merged_;   // scratch for merging doomed_ lists
-  // add_gradient_rows: counts of the fresh entries' distinct magnitudes (an actor's rows share
-  // a few dozen values x·g_b), so that fresh entries inside the cut bin can be sure losers too.
-  struct FreshMagnitudes {
+  // Entries counted per distinct magnitude, in a small open-addressing table hashed on the
+  // bits: the cut bin's candidates (split_by_magnitude) and add_gradient_rows' fresh entries
+  // (an actor's rows share a few dozen values x·g_b) have few distinct magnitudes.
+  struct MagnitudeCounts {
     static constexpr std::size_t kMost = 32, kSlots = 64;  // distinct magnitudes counted; table size
+    struct Count {
+      Real magnitude;
+      std::uint32_t count;
+    };
     Real magnitude[kSlots];
-    std::uint32_t count[kSlots];  // fresh entries of each magnitude
+    std::uint32_t count[kSlots];  // entries of each magnitude
     bool used[kSlots];            // slot holds a magnitude (possibly with count 0)
     std::size_t distinct = 0;
     bool overflow = false;  // more than kMost distinct (or a NaN): not used
     void reset() noexcept;
     std::int32_t slot(Real m) noexcept;  // m's slot (added when new), or -1 on overflow
+    std::size_t ascending(Count* out) const;  // the magnitudes with count > 0, ascending, into out[0, kMost)
     void count_into(LazyTrace& trace, int sign) const noexcept;  // ± every count into trace's histogram
   };
-  FreshMagnitudes fresh_magnitudes_;
+  MagnitudeCounts fresh_magnitudes_;    // add_gradient_rows' fresh entries
+  MagnitudeCounts cut_magnitudes_;      // split_by_magnitude's candidates (reused)
   std::vector<std::int32_t> action_slots_;  // per action: the slot of |x·g_b| for the current x
   std::vector<Real> action_values_;         // per action: x·g_b in stored units, for the current x
   // The largest fresh magnitude in the cut bin whose entries are sure losers, or -1.
@@ -459,9 +470,7 @@ template <class L>
 inline StoredChange LazyTrace::add_unstored(Index i, std::int32_t pos, Real value, Real delta) {
   if (pos == kAbsent) {
     if (value == 0 && params_.kind == TraceKind::accumulating) return {0, 0};  // nothing to store
-    slot_[i] = -2 - static_cast<std::int32_t>(staged_index_.size());
-    staged_index_.push_back(i);
-    staged_value_.push_back(delta);
+    stage(i, slot_[i], delta);
     return {0, delta};
   }
   Real& staged = staged_value_[static_cast<std::size_t>(-2 - pos)];  // staged earlier in this step
@@ -514,9 +523,7 @@ template <class L>
 [[gnu::always_inline]] inline void LazyTrace::add_to_row(Index i, std::int32_t& slot, Real value, L& listener) {
   if (slot == kAbsent) {  // the common case for an actor: a new entry, staged
     if (value == 0 && params_.kind == TraceKind::accumulating) return;
-    slot = -2 - static_cast<std::int32_t>(staged_index_.size());
-    staged_index_.push_back(i);
-    staged_value_.push_back(value * inverse_scale_);
+    stage(i, slot, value * inverse_scale_);
   } else {
     add(i, value, listener);
   }
@@ -554,7 +561,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   // lowest fresh slot is marked kCounted, so that a row seen twice is noticed.
   std::size_t fresh = 0;
   bool repeated = false;
-  FreshMagnitudes& magnitudes = fresh_magnitudes_;
+  MagnitudeCounts& magnitudes = fresh_magnitudes_;
   magnitudes.reset();
   std::int32_t* action_slot = action_slots_.data();
   const std::uint32_t row_bits = actions == 32 ? ~0u : (1u << actions) - 1;
@@ -676,9 +683,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     slots[std::countr_zero(fresh_bits)] = kAbsent;  // the row's mark from pass 1
     for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
-      slots[b] = -2 - static_cast<std::int32_t>(staged_index_.size());
-      staged_index_.push_back(first + b);
-      staged_value_.push_back(action_value[b]);
+      stage(first + b, slots[b], action_value[b]);
     }
     for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
