@@ -80,6 +80,7 @@ void LazyTrace::clear_storage() noexcept {
   inverse_scale_ = 1;
   dead_below_ = params_.threshold;
   accumulated_ = 0;
+  set_uniform_marks(0);
   steps_since_reset_ = 0;
 }
 
@@ -98,7 +99,7 @@ void LazyTrace::insert_staged(std::size_t k) {
   slot_[i] = static_cast<std::int32_t>(index_.size());
   index_.push_back(i);
   stored_.push_back(staged_value_[k]);
-  mark_.push_back(accumulated_);
+  mark_.push_back(accumulated_);  // settle() notes the mark
   touched_.push_back(step_);
 }
 

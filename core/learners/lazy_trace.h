@@ -19,7 +19,9 @@
 //    if they are few, as an actor's are, else refined by a second histogram; then
 //    nth_element on what is left), those below it go without sorting, and the stored
 //    entries are scanned only when some of them may go;
-//  - after flush_all() nothing is pending until the next accumulate(): flushes return at once.
+//  - after flush_all() nothing is pending until the next accumulate(): flushes return at once;
+//    and until an entry is flushed on its own, the marks are all equal, so that the next
+//    flush_all() (an actor's, every step) reads no marks.
 // Semantics per step (decay(f); add(...)...; settle()), as SparseTrace::scale_and_add + cap:
 // e = f·e, entries with |e_i| < threshold are dropped (an entry added in this step is kept
 // until the next step, as SparseTrace keeps a fresh entry until its next decay), then the
@@ -257,6 +259,17 @@ class LazyTrace {
   std::uint64_t steps_since_reset_ = 0;
   std::uint64_t evictions_ = 0;
   bool nothing_pending_ = false;        // every mark equals S (set by flush_all): flushes are no-ops
+  // Every mark equals uniform_mark_ (set by flush_all, kept while the only marks written are
+  // uniform_mark_ itself): the next flush_all needs no mark loads. Derived, not saved.
+  bool uniform_marks_ = true;
+  double uniform_mark_ = 0;
+  void set_uniform_marks(double mark) noexcept {
+    uniform_marks_ = true;
+    uniform_mark_ = mark;
+  }
+  void note_mark(double mark) noexcept {  // one entry's mark was set to mark
+    if (mark != uniform_mark_) uniform_marks_ = false;
+  }
 
  public:
   // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.
@@ -336,6 +349,7 @@ template <class L>
   if (mark_[k] != accumulated_) {
     listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
     mark_[k] = accumulated_;
+    uniform_marks_ = false;
   }
 }
 
@@ -355,6 +369,7 @@ void LazyTrace::flush_row(Index first, Index count, L& listener) {
     if (mark_[k] != accumulated_) {
       listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
       mark_[k] = accumulated_;
+      uniform_marks_ = false;
     }
   }
 }
@@ -384,6 +399,7 @@ void LazyTrace::flush_row(Index first, L& listener) {
     if (mark_[k] != accumulated_) {
       listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
       mark_[k] = accumulated_;
+      uniform_marks_ = false;
     }
   }
 }
@@ -398,9 +414,16 @@ void LazyTrace::flush_all(L& listener) {
   const Index* idx = index_.data();
   const Real* s = stored_.data();
   const double* mark = mark_.data();
-  for (std::size_t k = 0; k < n; ++k)
-    if (mark[k] != sum) listener.flush(idx[k], static_cast<double>(s[k]) * (sum - mark[k]));
+  if (uniform_marks_) {  // the actor's case (flush_all every step): no mark to load or compare
+    const double since = sum - uniform_mark_;  // sum - mark[k] for every k; 0 exactly when they are equal
+    if (since != 0)
+      for (std::size_t k = 0; k < n; ++k) listener.flush(idx[k], static_cast<double>(s[k]) * since);
+  } else {
+    for (std::size_t k = 0; k < n; ++k)
+      if (mark[k] != sum) listener.flush(idx[k], static_cast<double>(s[k]) * (sum - mark[k]));
+  }
   std::fill(mark_.begin(), mark_.end(), sum);
+  set_uniform_marks(sum);
   nothing_pending_ = true;
 }
 
@@ -409,6 +432,7 @@ void LazyTrace::reset_accumulator(L& listener) {
   flush_all(listener);
   accumulated_ = 0;
   std::fill(mark_.begin(), mark_.end(), 0.0);
+  set_uniform_marks(0);
   steps_since_reset_ = 0;
 }
 
@@ -430,6 +454,7 @@ void LazyTrace::decay(Real factor, L& listener) {
     scale_ = inverse_scale_ = 1;
     dead_below_ = params_.threshold;
     accumulated_ = 0;
+    set_uniform_marks(0);
     steps_since_reset_ = 0;
     return;
   }
@@ -455,6 +480,7 @@ template <class L>
     if (mark_[k] != accumulated_) {  // the weights catch up before stored_k changes
       listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
       mark_[k] = accumulated_;
+      uniform_marks_ = false;
     }
     const Real old = stored_[k];
     // An untouched entry below the threshold is already dead (SparseTrace drops it on decay):
@@ -748,7 +774,7 @@ template <class L>
   slot_[i] = static_cast<std::int32_t>(position);
   index_[position] = i;
   stored_[position] = staged_value_[k];
-  mark_[position] = accumulated_;
+  mark_[position] = accumulated_;  // settle() notes the mark once for all its insertions
   touched_[position] = step_;
 }
 
@@ -756,6 +782,7 @@ template <class L>
 void LazyTrace::settle(L& listener) {
   select_dead();
   remove_doomed(listener);
+  if (!staged_index_.empty()) note_mark(accumulated_);  // every insertion below takes this mark
   const bool over_cap = index_.size() + staged_index_.size() > params_.cap;
   if (over_cap) {
     select_evictions();

@@ -46,6 +46,7 @@ void LazyTrace::load(StateReader& in) {
   staged_index_.clear();
   staged_value_.clear();
   fields(*this, in);
+  uniform_marks_ = false;  // not saved: the next flush_all compares every mark
   const std::size_t n = index_.size();
   if (stored_.size() != n || mark_.size() != n || touched_.size() != n || bins_.size() != kBins ||
       groups_.size() != kGroups)

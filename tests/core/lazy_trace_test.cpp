@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "core/check.h"
@@ -333,6 +334,51 @@ TEST(LazyTrace, FlushAllAppliesEachPendingUpdateOnce) {
   ASSERT_EQ(l.flushes.size(), 2u);
   EXPECT_EQ(l.flushes[1].first, 7u);
   EXPECT_DOUBLE_EQ(l.flushes[1].second, -1.0 * 0.5);
+}
+
+// A flush_all right after a flush_all (an actor's step) skips the marks when they are all
+// equal. Each way of bringing one entry up to date in between, and an entry stored at a later
+// sum, makes the marks unequal: the second flush_all must then apply only what is left.
+TEST(LazyTrace, FlushAllAfterPartialFlushesAppliesOnlyWhatIsLeft) {
+  enum Between { kFlush, kFlushRow, kFlushRowOf4, kAdd, kInsert, kNothing };
+  for (Between between : {kFlush, kFlushRow, kFlushRowOf4, kAdd, kInsert, kNothing}) {
+    SCOPED_TRACE(static_cast<int>(between));
+    LazyTrace e(16, params(100, 0));
+    RecordingListener l;
+    e.decay(1, l);
+    e.add(3, 2.0, l);
+    e.add(9, -1.0, l);
+    e.settle(l);
+    e.accumulate(0.25);
+    e.flush_all(l);      // every mark at S = 0.25
+    e.accumulate(0.5);   // S = 0.75
+    double third = 2.0;  // entry 3's stored value for the last accumulate
+    switch (between) {
+      case kFlush: e.flush(3, l); break;
+      case kFlushRow: e.flush_row(0, 8, l); break;
+      case kFlushRowOf4: e.flush_row<4>(0, l); break;
+      case kAdd:  // flushes 3, then changes it
+        e.decay(1, l);
+        e.add(3, 1.0, l);
+        e.settle(l);
+        third = 3.0;
+        break;
+      case kInsert:  // entry 12 stored with mark 0.75
+        e.decay(1, l);
+        e.add(12, 4.0, l);
+        e.settle(l);
+        break;
+      case kNothing: break;
+    }
+    e.accumulate(1.0);  // S = 1.75
+    e.flush_all(l);
+    std::map<Index, double> applied;
+    for (const auto& [i, pending] : l.flushes) applied[i] += pending;
+    EXPECT_DOUBLE_EQ(applied[3], 2.0 * 0.75 + third * 1.0);
+    EXPECT_DOUBLE_EQ(applied[9], -1.0 * 1.75);
+    EXPECT_DOUBLE_EQ(applied[12], between == kInsert ? 4.0 : 0.0);
+    EXPECT_EQ(e.pending(3), 0.0);
+  }
 }
 
 TEST(LazyTrace, RenormalisesALongDecayWithoutLosingValues) {
