@@ -60,6 +60,11 @@ struct NoTraceListener {
   void cleared() noexcept {}             // the trace became empty (after flushing every entry)
 };
 
+// A listener whose dropped() does nothing may say so with `static constexpr bool kIgnoresDrops
+// = true`; the trace then need not call it (add_gradient_rows skips a loop over its losers).
+template <class L>
+constexpr bool kIgnoresDrops = requires { requires L::kIgnoresDrops; };
+
 // The stored value of one entry before and after an add().
 struct StoredChange {
   Real before;  // 0 for a new entry (and for a dead one that restarts)
@@ -711,12 +716,17 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
       const Index b = static_cast<Index>(std::countr_zero(m));
       stage(first + b, slots[b], action_value[b]);
     }
-    for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {
-      const Index b = static_cast<Index>(std::countr_zero(m));
-      listener.dropped(first + b, action_value[b]);  // never stored: nothing pending
-      ++dropped;
+    if constexpr (!kIgnoresDrops<L>) {
+      for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {
+        const Index b = static_cast<Index>(std::countr_zero(m));
+        listener.dropped(first + b, action_value[b]);  // never stored: nothing pending
+        ++dropped;
+      }
     }
   }
+  // Pass 2 splits the fresh entries that pass 1 counted into staged (nothing was staged
+  // before: may_filter) and dropped.
+  if constexpr (kIgnoresDrops<L>) dropped = fresh - staged_index_.size();
   evictions_ += dropped;
 }
 

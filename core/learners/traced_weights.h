@@ -72,7 +72,7 @@ class TracedWeights {
   // add_row(rows_k.index·count, count, (c·rows_k.value)·g[b]) for every entry k of rows (an
   // actor's gradient rows; LazyTrace::add_gradient_rows, which stages no sure losers).
   void add_gradient_rows(const SparseVector& rows, Index count, Real c, const Real* g);
-  void settle() { Listener l = listener(); e_.settle(l); }        // threshold and cap
+  void settle();                                 // threshold and cap
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
   void add_theta(Index i, Real amount) noexcept { theta_[i] += amount; }  // θ_i += amount
@@ -104,6 +104,15 @@ class TracedWeights {
       theta[i] += static_cast<Real>(alpha_theta * pending);
       if (w) w[i] += static_cast<Real>(alpha_w * pending);
     }
+  };
+  // Listener without correction, for add_gradient_rows and settle(): flushes of θ alone, and
+  // no bookkeeping of drops (Listener::dropped only keeps E and Q, which need w).
+  struct UncorrectedListener {
+    static constexpr bool kIgnoresDrops = true;
+    Real* theta;
+    double alpha_theta;
+    void flush(Index i, double pending) noexcept { theta[i] += static_cast<Real>(alpha_theta * pending); }
+    void dropped(Index, Real) noexcept {}
   };
   // The sums of add_scaled_and_dot's pass (visitors of LazyTrace::add_each, kept by value).
   struct ThetaSum {
@@ -199,8 +208,18 @@ inline void TracedWeights::add_gradient_rows(const SparseVector& rows, Index cou
     }
     return;
   }
-  Listener l = listener();
+  UncorrectedListener l{theta_.data(), alpha_theta_};
   e_.add_gradient_rows(rows, count, c, g, l);
+}
+
+inline void TracedWeights::settle() {
+  if (with_correction_) {
+    Listener l = listener();
+    e_.settle(l);
+  } else {  // an actor: drops need no bookkeeping
+    UncorrectedListener l{theta_.data(), alpha_theta_};
+    e_.settle(l);
+  }
 }
 
 inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) const {

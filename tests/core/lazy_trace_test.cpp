@@ -230,17 +230,32 @@ struct CountingListener {
   void cleared() {}
 };
 
+// CountingListener without the drops, and saying so: add_gradient_rows then counts its
+// evictions without visiting its losers.
+struct QuietListener {
+  static constexpr bool kIgnoresDrops = true;
+  std::vector<std::pair<Index, double>> flushes;
+  void flush(Index i, double pending) { flushes.emplace_back(i, pending); }
+  void dropped(Index, Real) {}
+  void rescaled(Real) {}
+  void cleared() {}
+};
+static_assert(kIgnoresDrops<QuietListener> && !kIgnoresDrops<CountingListener>);
+
 // add_gradient_rows against the add_row calls it stands for, over actor-like steps far above
 // the cap (so that its shortcut drops most fresh entries): the same packed entries in the same
 // order, the same pending updates, flushes and evictions. Some steps repeat a row or have
 // zero values (no shortcut, or entries skipped). Returns how many fresh entries the shortcut
-// dropped before settle().
+// dropped before settle(). A third trace, told that drops are ignored, must count the same
+// evictions.
 std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t seed, Index kActions = 12) {
   constexpr Index kStates = 300;
   constexpr std::size_t kCap = 400;
   LazyTrace rows(kStates * kActions, params(kCap, threshold, kind));
   LazyTrace gradient(kStates * kActions, params(kCap, threshold, kind));
+  LazyTrace quiet(kStates * kActions, params(kCap, threshold, kind));
   CountingListener by_rows, by_gradient;
+  QuietListener by_quiet;
   Rng rng(seed);
   const Real factors[] = {0.5, 0.25, 1, 0.125, 0.75, 0};
   SparseVector psi(100);
@@ -265,6 +280,7 @@ std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t 
     const Real factor = factors[rng.below(6)];
     rows.decay(factor, by_rows);
     gradient.decay(factor, by_gradient);
+    quiet.decay(factor, by_quiet);
     for (std::size_t k = 0; k < psi.size(); ++k) {
       for (Index b = 0; b < kActions; ++b) row[b] = (c * psi.value(k)) * g[b];
       rows.add_row(psi.index(k) * kActions, kActions, row.data(), by_rows);
@@ -272,15 +288,21 @@ std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t 
     const std::size_t drops_before = by_gradient.drops;
     gradient.add_gradient_rows(psi, kActions, c, g.data(), by_gradient);
     shortcut_drops += by_gradient.drops - drops_before;
+    quiet.add_gradient_rows(psi, kActions, c, g.data(), by_quiet);
     rows.settle(by_rows);
     gradient.settle(by_gradient);
+    quiet.settle(by_quiet);
     const double a = 0.01 * static_cast<double>(1 + rng.below(4));
     rows.accumulate(a);
     gradient.accumulate(a);
+    quiet.accumulate(a);
     if (t % 3 == 0) {
       rows.flush_all(by_rows);
       gradient.flush_all(by_gradient);
+      quiet.flush_all(by_quiet);
     }
+    EXPECT_EQ(quiet.evictions(), rows.evictions()) << "step " << t;
+    EXPECT_EQ(quiet.size(), rows.size()) << "step " << t;
     EXPECT_EQ(gradient.size(), rows.size()) << "step " << t;
     if (gradient.size() != rows.size()) return 0;
     for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -297,6 +319,7 @@ std::size_t compare_gradient_rows(TraceKind kind, Real threshold, std::uint64_t 
   EXPECT_EQ(gradient.evictions(), rows.evictions());
   EXPECT_EQ(by_gradient.flushes, by_rows.flushes);
   EXPECT_EQ(by_gradient.drops, by_rows.drops);
+  EXPECT_EQ(by_quiet.flushes, by_rows.flushes);
   return shortcut_drops;
 }
 
