@@ -799,17 +799,19 @@ void LazyTrace::settle(L& listener) {
     // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
     // and an append per pair. Every place is taken: before settle() at most cap entries are
     // stored, so the survivors (cap − stored + evicted) are at least as many as the evicted.
+    // The sizes are read once: neither the staged entries nor doomed_ change in this loop.
+    const std::size_t staged = staged_index_.size(), evicted = doomed_.size();
     std::size_t reused = 0;
-    for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+    for (std::size_t k = 0; k < staged; ++k) {
       if (staged_bin_[k] < 0) {
-        listener.dropped(staged_index_[k], staged_value_[k]);  // never stored: nothing pending
-      } else if (reused < doomed_.size()) {
+        if constexpr (!kIgnoresDrops<L>) listener.dropped(staged_index_[k], staged_value_[k]);  // never stored
+      } else if (reused < evicted) {
         replace_with_staged(doomed_[reused++], k, listener);
       } else {
         insert_staged(k);
       }
     }
-    if (reused < doomed_.size()) {  // not reached (see above); kept so that the trace stays right regardless
+    if (reused < evicted) {  // not reached (see above); kept so that the trace stays right regardless
       doomed_.erase(doomed_.begin(), doomed_.begin() + static_cast<std::ptrdiff_t>(reused));
       remove_doomed(listener);
     }
