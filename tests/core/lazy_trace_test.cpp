@@ -331,13 +331,18 @@ TEST(LazyTrace, GradientRowsMatchRowByRowAdds) {
   EXPECT_EQ(compare_gradient_rows(TraceKind::accumulating, 0, 15, 33), 0u);     // wider than a row mask: no shortcut
 }
 
+// One step that decays e by factor and adds a at i and b at j.
+void decay_and_add_two(LazyTrace& e, RecordingListener& l, Real factor, Index i, Real a, Index j, Real b) {
+  e.decay(factor, l);
+  e.add(i, a, l);
+  e.add(j, b, l);
+  e.settle(l);
+}
+
 TEST(LazyTrace, FlushAllAppliesEachPendingUpdateOnce) {
   LazyTrace e(10, params(100, 0));
   RecordingListener l;
-  e.decay(0.5, l);
-  e.add(3, 2.0, l);
-  e.add(7, -1.0, l);
-  e.settle(l);
+  decay_and_add_two(e, l, 0.5, 3, 2.0, 7, -1.0);
   e.accumulate(0.25);  // pending_i = e_i · 0.25
   e.flush_all(l);
   ASSERT_EQ(l.flushes.size(), 2u);
@@ -368,10 +373,7 @@ TEST(LazyTrace, FlushAllAfterPartialFlushesAppliesOnlyWhatIsLeft) {
     SCOPED_TRACE(static_cast<int>(between));
     LazyTrace e(16, params(100, 0));
     RecordingListener l;
-    e.decay(1, l);
-    e.add(3, 2.0, l);
-    e.add(9, -1.0, l);
-    e.settle(l);
+    decay_and_add_two(e, l, 1, 3, 2.0, 9, -1.0);
     e.accumulate(0.25);
     e.flush_all(l);      // every mark at S = 0.25
     e.accumulate(0.5);   // S = 0.75
