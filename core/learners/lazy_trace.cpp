@@ -76,8 +76,11 @@ void LazyTrace::clear_storage() noexcept {
   touched_.clear();
   staged_index_.clear();
   staged_value_.clear();
-  scale_ = 1;
-  inverse_scale_ = 1;
+  restart_scale_and_sum();
+}
+
+void LazyTrace::restart_scale_and_sum() noexcept {
+  scale_ = inverse_scale_ = 1;
   dead_below_ = params_.threshold;
   accumulated_ = 0;
   set_uniform_marks(0);

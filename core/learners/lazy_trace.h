@@ -181,6 +181,11 @@ class LazyTrace {
     staged_index_.push_back(i);
     staged_value_.push_back(stored);
   }
+  // Stored entry k (index i) brought up to date: its pending update to the listener, its mark
+  // set to S. Every flush of an entry that stays goes through here (and so clears
+  // uniform_marks_); an entry that leaves only has its pending update applied.
+  template <class L>
+  void catch_up(std::size_t k, Index i, L& listener);
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
   // add(i, value) for the stored entry at position k of an accumulating trace when nothing is
@@ -200,6 +205,7 @@ class LazyTrace {
   template <class L>
   void replace_with_staged(std::size_t position, std::size_t k, L& listener);  // the entry at position leaves, staged k (counted) takes its place
   void clear_storage() noexcept;                   // empties everything (pending updates already flushed)
+  void restart_scale_and_sum() noexcept;           // scale = 1, S = 0 (no entries stored)
   void renormalise_storage() noexcept;             // stored *= scale, scale = 1, marks = S = 0
   void select_dead();                              // doomed_ = untouched entries below the threshold
   void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
@@ -266,6 +272,8 @@ class LazyTrace {
   bool nothing_pending_ = false;        // every mark equals S (set by flush_all): flushes are no-ops
   // Every mark equals uniform_mark_ (set by flush_all, kept while the only marks written are
   // uniform_mark_ itself): the next flush_all needs no mark loads. Derived, not saved.
+  // nothing_pending_ implies uniform marks at S; it stays a flag of its own because the
+  // per-row and per-entry flushes test it, where one bool is cheaper than the two tests.
   bool uniform_marks_ = true;
   double uniform_mark_ = 0;
   void set_uniform_marks(double mark) noexcept {
@@ -346,16 +354,21 @@ inline double LazyTrace::pending(Index i) const noexcept {
 }
 
 template <class L>
+inline void LazyTrace::catch_up(std::size_t k, Index i, L& listener) {
+  if (mark_[k] != accumulated_) {
+    listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
+    mark_[k] = accumulated_;
+    uniform_marks_ = false;  // this mark now differs from the others
+  }
+}
+
+template <class L>
 [[gnu::always_inline]] inline void LazyTrace::flush(Index i, L& listener) {
   if (nothing_pending_) return;
   const std::int32_t pos = slot_[i];
   if (pos < 0) return;
   const std::size_t k = static_cast<std::size_t>(pos);
-  if (mark_[k] != accumulated_) {
-    listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-    mark_[k] = accumulated_;
-    uniform_marks_ = false;
-  }
+  catch_up(k, i, listener);
 }
 
 template <class L>
@@ -371,11 +384,7 @@ void LazyTrace::flush_row(Index first, Index count, L& listener) {
     const std::int32_t pos = slots[b];
     if (pos < 0) continue;
     const std::size_t k = static_cast<std::size_t>(pos);
-    if (mark_[k] != accumulated_) {
-      listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-      mark_[k] = accumulated_;
-      uniform_marks_ = false;
-    }
+    catch_up(k, first + b, listener);
   }
 }
 
@@ -401,11 +410,7 @@ void LazyTrace::flush_row(Index first, L& listener) {
   for (; stored_mask != 0; stored_mask &= stored_mask - 1) {
     const Index b = static_cast<Index>(std::countr_zero(stored_mask));
     const std::size_t k = static_cast<std::size_t>(slots[b]);
-    if (mark_[k] != accumulated_) {
-      listener.flush(first + b, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-      mark_[k] = accumulated_;
-      uniform_marks_ = false;
-    }
+    catch_up(k, first + b, listener);
   }
 }
 
@@ -456,11 +461,7 @@ void LazyTrace::decay(Real factor, L& listener) {
     return;
   }
   if (index_.empty()) {  // nothing to scale: restart the scale and the sum
-    scale_ = inverse_scale_ = 1;
-    dead_below_ = params_.threshold;
-    accumulated_ = 0;
-    set_uniform_marks(0);
-    steps_since_reset_ = 0;
+    restart_scale_and_sum();
     return;
   }
   scale_ *= factor;
@@ -482,11 +483,7 @@ template <class L>
   const Real delta = value * inverse_scale_;
   if (pos >= 0) {
     const std::size_t k = static_cast<std::size_t>(pos);
-    if (mark_[k] != accumulated_) {  // the weights catch up before stored_k changes
-      listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-      mark_[k] = accumulated_;
-      uniform_marks_ = false;
-    }
+    catch_up(k, i, listener);  // the weights catch up before stored_k changes
     const Real old = stored_[k];
     // An untouched entry below the threshold is already dead (SparseTrace drops it on decay):
     // it restarts from the new value instead of accumulating onto the remainder.
