@@ -43,6 +43,7 @@
 #endif
 
 #include "core/learners/trace_params.h"
+#include "core/prefetch.h"
 #include "core/real.h"
 #include "core/sparse_vector.h"
 
@@ -128,7 +129,7 @@ class LazyTrace {
   template <class L>
   void flush_all(L& listener);        // applies every pending update (O(entries))
   double pending(Index i) const noexcept;  // stored_i·(S − mark_i): θ_i(true) = θ_i + α·pending(i)
-  void prefetch(Index i) const noexcept { __builtin_prefetch(slot_.data() + i); }  // i's slot, soon read
+  void prefetch(Index i) const noexcept { prefetch_for_read(slot_.data() + i); }  // i's slot, soon read
 
   // ---- reading e ----
   std::size_t size() const noexcept { return index_.size(); }       // stored entries (all live after settle())

@@ -76,6 +76,7 @@ Real OffPAC::update(const SparseVector& phi, const SparseVector& phi_next, const
   require_indices_below(where, "phi", phi, params_.critic_memory);
   if (t.gamma_next != 0) require_indices_below(where, "phi_next", phi_next, params_.critic_memory);
   require_indices_below(where, "psi", psi, params_.actor_state_memory);
+  actor_.prefetch_trace_rows(psi, params_.actions);  // read by actor_step, after the critic's work
   // π(·|S_t) with u before the update, from exact rows of u.
   actor_.flush_rows(psi, params_.actions);
   action_values(actor_.theta(), psi, params_.actions, pi_.data());

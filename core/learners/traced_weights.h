@@ -18,6 +18,7 @@
 
 #include "core/learners/lazy_trace.h"
 #include "core/learners/trace_params.h"
+#include "core/prefetch.h"
 #include "core/real.h"
 #include "core/sparse_vector.h"
 
@@ -50,12 +51,28 @@ class TracedWeights {
   Real add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c, Real* w_dot);
   Real dot(const SparseVector& phi, Index stride, Index offset) const;  // θᵀφ, exact, without flushing
   // Starts loading what dot(phi, 1, 0) will read (θ_i and the trace slot of each index i),
-  // so that its cache misses overlap the work done before it.
+  // and then w_i, which the next step's pass over the same features reads: a feature new in
+  // phi misses the cache in all three arrays, and issued a step ahead the misses overlap
+  // other work. (w_i alone costs GTD(λ) a quarter of its step when it is not prefetched.)
   void prefetch(const SparseVector& phi) const noexcept {
     const Index* idx = phi.indices();
-    for (std::size_t k = 0; k < phi.size(); ++k) {
-      __builtin_prefetch(theta_.data() + idx[k]);
+    const std::size_t n = phi.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      prefetch_for_read(theta_.data() + idx[k]);
       e_.prefetch(idx[k]);
+    }
+    if (with_correction_)
+      for (std::size_t k = 0; k < n; ++k) prefetch_for_read(w_.data() + idx[k]);
+  }
+  // Starts loading the trace slots of the rows i·A .. i·A + A − 1 for the indices i of phi,
+  // which an actor's add_gradient_rows reads first: issued a step's critic work ahead, a new
+  // row's slots (a cache miss each) no longer stall that pass.
+  void prefetch_trace_rows(const SparseVector& phi, Index actions) const noexcept {
+    const Index* idx = phi.indices();
+    for (std::size_t k = 0; k < phi.size(); ++k) {
+      const Index first = idx[k] * actions;
+      e_.prefetch(first);
+      e_.prefetch(first + actions - 1);  // a row may end on the next cache line
     }
   }
   void add_theta_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;  // θ += c·φ
