@@ -41,6 +41,7 @@ Real EmphaticTD::update(const SparseVector& phi, const SparseVector& phi_next, c
   const bool bootstrap = t.gamma_next != 0;
   require_indices_below(where, "phi", phi, params_.memory);
   if (bootstrap) require_indices_below(where, "phi_next", phi_next, params_.memory);
+  if (bootstrap) theta_.prefetch(phi_next);  // read after the pass over φ
   followon_ = previous_rho_ * t.gamma * followon_ + t.interest;    // F_t
   emphasis_ = t.lambda * t.interest + (1 - t.lambda) * followon_;  // M_t
   theta_.decay(t.rho * t.gamma * t.lambda);                        // e = ρ(γλe + Mφ), reading θᵀφ

@@ -60,13 +60,14 @@ Real GQLambda::update(const SparseVector& phi, Index action, std::span<const Rea
   const Index A = params_.actions;
   if (!transition_is_valid(t)) check_transition(where, t);
   require_action(where, action, A);
+  require_indices_below(where, "phi", phi, params_.state_memory);
+  tw_.prefetch(phi, A, action);  // for add_scaled_and_dot below, after the pass over φ'
   const bool bootstrap = t.gamma_next != 0;
   if (bootstrap) {
     require_size(where, "target_next", target_next.size(), A);
     require_indices_below(where, "phi_next", phi_next, params_.state_memory);
     tw_.flush_rows(phi_next, A);
   }
-  require_indices_below(where, "phi", phi, params_.state_memory);
   const Real q_next = bootstrap ? expected_value(tw_.theta(), phi_next, target_next, A) : Real(0);
   // e = Iφ(S,A) + γλρe, in the pass that reads θᵀφ(S,A) and wᵀφ(S,A) (before this step's update)
   tw_.decay(t.gamma * t.lambda * t.rho);

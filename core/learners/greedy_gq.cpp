@@ -62,6 +62,7 @@ Real GreedyGQ::update(const SparseVector& phi, Index action, Real behaviour_prob
   const bool bootstrap = t.gamma_next != 0;
   if (bootstrap) require_indices_below(where, "phi_next", phi_next, params_.state_memory);
 
+  tw_.prefetch(phi, A, action);  // for add_scaled_and_dot below, after the two row passes
   // A* at S_t and θᵀφ(S_t, A_t) from one pass over the A contiguous weights of each feature.
   tw_.flush_rows(phi, A);
   horde::action_values(tw_.theta(), phi, A, q_.data());

@@ -36,6 +36,7 @@ Real TDLambda::update(const SparseVector& phi, const SparseVector& phi_next, con
   const bool bootstrap = t.gamma_next != 0;
   require_indices_below(where, "phi", phi, params_.memory);
   if (bootstrap) require_indices_below(where, "phi_next", phi_next, params_.memory);
+  if (bootstrap) v_.prefetch(phi_next);  // read after the pass over φ
   v_.decay(t.gamma * t.lambda);  // e = γλe + Iφ, in the pass that reads vᵀφ
   const Real v_phi = v_.add_scaled_and_dot(phi, 1, 0, t.interest, nullptr);
   v_.settle();

@@ -50,19 +50,21 @@ class TracedWeights {
   // flushes, reads and adds. Call between decay() and settle().
   Real add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c, Real* w_dot);
   Real dot(const SparseVector& phi, Index stride, Index offset) const;  // θᵀφ, exact, without flushing
-  // Starts loading what dot(phi, 1, 0) will read (θ_i and the trace slot of each index i),
-  // and then w_i, which the next step's pass over the same features reads: a feature new in
-  // phi misses the cache in all three arrays, and issued a step ahead the misses overlap
-  // other work. (w_i alone costs GTD(λ) a quarter of its step when it is not prefetched.)
-  void prefetch(const SparseVector& phi) const noexcept {
+  // Starts loading θ_i, the trace slot and w_i of every weight i = index·stride + offset of
+  // phi: what dot() and the next pass over the same weights read (GTD(λ): dot(phi', 1, 0),
+  // then next step's add_scaled_and_dot; Greedy-GQ: the add at (S, A) after the row passes).
+  // A feature new in phi misses the cache in all three arrays; issued early, the misses
+  // overlap other work. (w_i alone costs GTD(λ) a quarter of its step when not prefetched.)
+  void prefetch(const SparseVector& phi, Index stride = 1, Index offset = 0) const noexcept {
     const Index* idx = phi.indices();
     const std::size_t n = phi.size();
     for (std::size_t k = 0; k < n; ++k) {
-      prefetch_for_read(theta_.data() + idx[k]);
-      e_.prefetch(idx[k]);
+      const Index i = idx[k] * stride + offset;
+      prefetch_for_read(theta_.data() + i);
+      e_.prefetch(i);
     }
     if (with_correction_)
-      for (std::size_t k = 0; k < n; ++k) prefetch_for_read(w_.data() + idx[k]);
+      for (std::size_t k = 0; k < n; ++k) prefetch_for_read(w_.data() + idx[k] * stride + offset);
   }
   // Starts loading the trace slots of the rows i·A .. i·A + A − 1 for the indices i of phi,
   // which an actor's add_gradient_rows reads first: issued a step's critic work ahead, a new
