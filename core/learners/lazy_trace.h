@@ -193,9 +193,8 @@ class LazyTrace {
   // pending and entry k cannot be dead: the same result without add()'s checks.
   void add_to_live(std::size_t k, Real value) noexcept;
   static constexpr Index kMostRowActions = 32;  // add_gradient_rows' shortcut: a row's slots fit a 32-bit mask
-  // Bits b < actions of a row of slots: stored (slot >= 0) and fresh (kAbsent, or kCounted too when with_counted).
-  static void row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
-                        std::uint32_t& fresh) noexcept;
+  // Bits b < actions of a row of slots: stored (slot >= 0) and absent (kAbsent).
+  static void row_masks(const std::int32_t* slots, Index actions, std::uint32_t& stored, std::uint32_t& absent) noexcept;
   // add_gradient_rows' second pass for rows that repeat: the stored entries have their adds;
   // every fresh entry (absent or kCounted) is staged or, when staged already, accumulates.
   void stage_gradient_rows_in_full(const SparseVector& rows, Index actions, Real c, const Real* g);
@@ -261,6 +260,7 @@ class LazyTrace {
   MagnitudeCounts cut_magnitudes_;      // split_by_magnitude's candidates (reused)
   std::vector<std::int32_t> action_slots_;  // per action: the slot of |x·g_b| for the current x
   std::vector<Real> action_values_;         // per action: x·g_b in stored units, for the current x
+  std::vector<std::uint32_t> row_fresh_;    // per row of add_gradient_rows: its fresh mask from pass 1, for pass 2
   // The largest fresh magnitude in the cut bin whose entries are sure losers, or -1.
   Real sure_loser_magnitude(int cut, std::size_t above) const;
   Real scale_ = 1;
@@ -578,6 +578,8 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     action_slots_.resize(actions);
     action_values_.resize(actions);
   }
+  if (row_fresh_.size() < n) row_fresh_.resize(n);  // rare: more rows than ever before
+  std::uint32_t* row_fresh = row_fresh_.data();
   if (staged_index_.capacity() < n * actions) {  // rare: beyond the reserved room
     staged_index_.reserve(n * actions);
     staged_value_.reserve(n * actions);
@@ -650,7 +652,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     } else
 #endif
     {
-      row_masks(slots, actions, false, stored_bits, absent_bits);
+      row_masks(slots, actions, stored_bits, absent_bits);
       for (std::uint32_t m = absent_bits & nonzero; m != 0; m &= m - 1) ++per_action[std::countr_zero(m)];
     }
     if (row_bits & ~(stored_bits | absent_bits)) repeated = true;  // a kCounted mark: the row came before
@@ -663,6 +665,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
       }
     }
     const std::uint32_t fresh_bits = absent_bits & nonzero;
+    row_fresh[k] = fresh_bits;  // pass 2 finds the same slots fresh (kCounted counts as fresh)
     if (fresh_bits != 0) slots[std::countr_zero(fresh_bits)] = kCounted;
   }
   fold_per_action();
@@ -689,26 +692,25 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   Real decided_x = 0;
   std::uint32_t drops = 0;  // bit b: fresh entries of action b are sure losers, for decided_x
   for (std::size_t k = 0; k < n; ++k) {
+    // The row's fresh slots as pass 1 found them: no row repeats (else the fallback above), so
+    // only pass 1's own kCounted mark has changed in them since.
+    const std::uint32_t fresh_bits = row_fresh[k];
+    if (fresh_bits == 0) continue;
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
     if (!decided || !(x == decided_x)) {
-      nonzero = drops = 0;
+      drops = 0;
       for (Index b = 0; b < actions; ++b) {
         const Real v = x * g[b];
         const Real value = v * inverse_scale_;
         action_value[b] = value;
         const int bin = bin_of(value);
-        nonzero |= static_cast<std::uint32_t>(v != 0) << b;
         drops |= static_cast<std::uint32_t>(bin < keep_from || (bin == keep_from && std::abs(value) <= drop_up_to)) << b;
       }
       decided = true;
       decided_x = x;
     }
-    std::uint32_t stored_bits, fresh_bits;
-    row_masks(slots, actions, true, stored_bits, fresh_bits);
-    fresh_bits &= nonzero;
-    if (fresh_bits == 0) continue;
     slots[std::countr_zero(fresh_bits)] = kAbsent;  // the row's mark from pass 1
     for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
@@ -733,25 +735,24 @@ inline void LazyTrace::add_to_live(std::size_t k, Real value) noexcept {
   set_stored(k, old, old + value * inverse_scale_);  // as add() computes it
 }
 
-inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, bool with_counted, std::uint32_t& stored,
-                                 std::uint32_t& fresh) noexcept {
-  stored = fresh = 0;
+inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, std::uint32_t& stored,
+                                 std::uint32_t& absent) noexcept {
+  stored = absent = 0;
   Index b = 0;
 #if defined(__SSE2__)
-  const __m128i absent = _mm_set1_epi32(kAbsent), counted = _mm_set1_epi32(kCounted);
+  const __m128i absent_slot = _mm_set1_epi32(kAbsent);
   for (; b + 4 <= actions; b += 4) {
     __m128i four;
     std::memcpy(&four, slots + b, sizeof four);
     stored |= static_cast<std::uint32_t>(~_mm_movemask_ps(_mm_castsi128_ps(four)) & 15) << b;  // sign bit clear
-    __m128i is_fresh = _mm_cmpeq_epi32(four, absent);
-    if (with_counted) is_fresh = _mm_or_si128(is_fresh, _mm_cmpeq_epi32(four, counted));
-    fresh |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(is_fresh))) << b;
+    const __m128i is_absent = _mm_cmpeq_epi32(four, absent_slot);
+    absent |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(is_absent))) << b;
   }
 #endif
   for (; b < actions; ++b) {
     const std::int32_t s = slots[b];
     stored |= static_cast<std::uint32_t>(s >= 0) << b;
-    fresh |= static_cast<std::uint32_t>(s == kAbsent || (with_counted && s == kCounted)) << b;
+    absent |= static_cast<std::uint32_t>(s == kAbsent) << b;
   }
 }
 
