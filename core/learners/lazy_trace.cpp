@@ -51,8 +51,7 @@ LazyTrace::LazyTrace(std::size_t memory, const TraceParams& params) : params_(pa
   stored_.reserve(room);
   mark_.reserve(room);
   touched_.reserve(room);
-  staged_index_.reserve(room);
-  staged_value_.reserve(room);
+  grow_staging(room);  // sized once; staged_count_ says how many are in use
   staged_bin_.reserve(room);
   candidates_.reserve(room);
   doomed_.reserve(room);
@@ -69,13 +68,12 @@ void LazyTrace::clear_storage() noexcept {
     std::fill(groups_.begin(), groups_.end(), 0u);
   }
   for (Index i : index_) slot_[i] = kAbsent;
-  for (Index i : staged_index_) slot_[i] = kAbsent;
+  for (std::size_t k = 0; k < staged_count_; ++k) slot_[staged_index_[k]] = kAbsent;
   index_.clear();
   stored_.clear();
   mark_.clear();
   touched_.clear();
-  staged_index_.clear();
-  staged_value_.clear();
+  staged_count_ = 0;
   restart_scale_and_sum();
 }
 
@@ -95,6 +93,12 @@ void LazyTrace::renormalise_storage() noexcept {
     count(bin_of(stored_[k]), +1);
   }
   scale_ = 1;
+}
+
+void LazyTrace::grow_staging(std::size_t room) {
+  staged_room_ = std::max(room, 2 * staged_room_);
+  staged_index_.resize(staged_room_);
+  staged_value_.resize(staged_room_);
 }
 
 void LazyTrace::insert_staged(std::size_t k) {
@@ -119,7 +123,7 @@ void LazyTrace::select_dead() {
 void LazyTrace::select_evictions() {
   // Sizes and data pointers in locals: the loops' stores (slots, bins) would otherwise make
   // the compiler reload them from the vectors at every iteration.
-  const std::size_t staged = staged_index_.size();
+  const std::size_t staged = staged_count_;
   const Index* staged_index = staged_index_.data();
   const Real* staged_value = staged_value_.data();
   std::int32_t* slot = slot_.data();

@@ -178,10 +178,13 @@ class LazyTrace {
   void set_stored(std::size_t k, Real old, Real updated) noexcept;  // stored entry k: old -> updated, touched now, histogram kept
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   void stage(Index i, std::int32_t& slot, Real stored) {  // absent i (slot = slot_[i]) becomes a staged entry
-    slot = -2 - static_cast<std::int32_t>(staged_index_.size());
-    staged_index_.push_back(i);
-    staged_value_.push_back(stored);
+    if (staged_count_ == staged_room_) grow_staging(staged_count_ + 1);
+    slot = -2 - static_cast<std::int32_t>(staged_count_);
+    staged_index_[staged_count_] = i;
+    staged_value_[staged_count_] = stored;
+    ++staged_count_;
   }
+  void grow_staging(std::size_t room);  // staged arrays hold at least room entries (rare: beyond the initial room)
   // Stored entry k (index i) brought up to date: its pending update to the listener, its mark
   // set to S. Every flush of an entry that stays goes through here (and so clears
   // uniform_marks_); an entry that leaves only has its pending update applied.
@@ -228,8 +231,13 @@ class LazyTrace {
   std::vector<double> mark_;            // S when each entry's weights were last brought up to date
   std::vector<std::uint64_t> touched_;  // step in which each packed entry was last add()ed
   std::vector<std::int32_t> slot_;      // memory-sized: position of index i, kAbsent, or a staged entry
-  std::vector<Index> staged_index_;     // entries new in this step, not yet stored
+  // Entries new in this step, not yet stored: the first staged_count_ of these arrays. They are
+  // sized once (room, not contents), so staging writes in place: add_gradient_rows appends
+  // through a local cursor, without push_back's size and capacity updates in memory.
+  std::vector<Index> staged_index_;     // their indices
   std::vector<Real> staged_value_;      // their stored values
+  std::size_t staged_count_ = 0;
+  std::size_t staged_room_ = 0;         // == staged_index_.size() (kept apart: stage() tests it)
   std::vector<std::int32_t> staged_bin_;  // their bins in select_evictions (-1: dropped)
   std::vector<std::uint32_t> bins_;     // histogram of bin_of(stored) over the stored (and counted staged) entries
   std::vector<std::uint32_t> groups_;   // sums of bins_ over groups of 64
@@ -541,10 +549,6 @@ Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, R
 template <class L>
 void LazyTrace::add_row(Index first, Index count, const Real* values, L& listener) {
   std::int32_t* slots = slot_.data() + first;
-  if (staged_index_.capacity() < staged_index_.size() + count) {  // rare: beyond the reserved room
-    staged_index_.reserve(2 * (staged_index_.size() + count));
-    staged_value_.reserve(2 * (staged_index_.size() + count));
-  }
   for (Index b = 0; b < count; ++b) add_to_row(first + b, slots[b], values[b], listener);
 }
 
@@ -563,7 +567,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   const Index* idx = rows.indices();
   const Real* val = rows.values();
   const std::size_t n = rows.size();
-  const bool may_filter = params_.kind == TraceKind::accumulating && staged_index_.empty() &&
+  const bool may_filter = params_.kind == TraceKind::accumulating && staged_count_ == 0 &&
                           actions <= kMostRowActions &&
                           (params_.threshold == 0 || count_up_to(bin_of(dead_below_)) == 0);
   if (!may_filter) {
@@ -580,10 +584,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   }
   if (row_fresh_.size() < n) row_fresh_.resize(n);  // rare: more rows than ever before
   std::uint32_t* row_fresh = row_fresh_.data();
-  if (staged_index_.capacity() < n * actions) {  // rare: beyond the reserved room
-    staged_index_.reserve(n * actions);
-    staged_value_.reserve(n * actions);
-  }
+  if (staged_room_ < n * actions) grow_staging(n * actions);  // pass 2 appends without checks
   // After flush_all() (an actor's step) the stored adds need no flush; and no entry can be dead
   // (may_filter), so add_to_live() gives what add() would.
   const bool nothing_pending = nothing_pending_;
@@ -691,6 +692,10 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   bool decided = false;
   Real decided_x = 0;
   std::uint32_t drops = 0;  // bit b: fresh entries of action b are sure losers, for decided_x
+  // Room for every fresh entry was made above; the cursor stays in a register.
+  Index* staged_index = staged_index_.data();
+  Real* staged_value = staged_value_.data();
+  std::size_t staged = 0;  // nothing was staged before (may_filter)
   for (std::size_t k = 0; k < n; ++k) {
     // The row's fresh slots as pass 1 found them: no row repeats (else the fallback above), so
     // only pass 1's own kCounted mark has changed in them since.
@@ -712,9 +717,12 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
       decided_x = x;
     }
     slots[std::countr_zero(fresh_bits)] = kAbsent;  // the row's mark from pass 1
-    for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {
+    for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {  // stage(), appending at the cursor
       const Index b = static_cast<Index>(std::countr_zero(m));
-      stage(first + b, slots[b], action_value[b]);
+      slots[b] = -2 - static_cast<std::int32_t>(staged);
+      staged_index[staged] = first + b;
+      staged_value[staged] = action_value[b];
+      ++staged;
     }
     if constexpr (!kIgnoresDrops<L>) {
       for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {
@@ -724,9 +732,10 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
       }
     }
   }
+  staged_count_ = staged;
   // Pass 2 splits the fresh entries that pass 1 counted into staged (nothing was staged
   // before: may_filter) and dropped.
-  if constexpr (kIgnoresDrops<L>) dropped = fresh - staged_index_.size();
+  if constexpr (kIgnoresDrops<L>) dropped = fresh - staged;
   evictions_ += dropped;
 }
 
@@ -791,15 +800,15 @@ template <class L>
 void LazyTrace::settle(L& listener) {
   select_dead();
   remove_doomed(listener);
-  if (!staged_index_.empty()) note_mark(accumulated_);  // every insertion below takes this mark
-  const bool over_cap = index_.size() + staged_index_.size() > params_.cap;
+  if (staged_count_ != 0) note_mark(accumulated_);  // every insertion below takes this mark
+  const bool over_cap = index_.size() + staged_count_ > params_.cap;
   if (over_cap) {
     select_evictions();
     // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
     // and an append per pair. Every place is taken: before settle() at most cap entries are
     // stored, so the survivors (cap − stored + evicted) are at least as many as the evicted.
     // The sizes are read once: neither the staged entries nor doomed_ change in this loop.
-    const std::size_t staged = staged_index_.size(), evicted = doomed_.size();
+    const std::size_t staged = staged_count_, evicted = doomed_.size();
     std::size_t reused = 0;
     for (std::size_t k = 0; k < staged; ++k) {
       if (staged_bin_[k] < 0) {
@@ -816,13 +825,12 @@ void LazyTrace::settle(L& listener) {
     }
     doomed_.clear();
   } else {
-    for (std::size_t k = 0; k < staged_index_.size(); ++k) {
+    for (std::size_t k = 0; k < staged_count_; ++k) {
       count(bin_of(staged_value_[k]), +1);
       insert_staged(k);
     }
   }
-  staged_index_.clear();
-  staged_value_.clear();
+  staged_count_ = 0;
 }
 
 }  // namespace horde

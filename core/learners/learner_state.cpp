@@ -34,7 +34,7 @@ void LazyTrace::fields(Self& self, Archive& a) {
 }
 
 void LazyTrace::save(StateWriter& out) const {
-  if (!staged_index_.empty()) throw CheckpointError("LazyTrace::save between add() and settle()");
+  if (staged_count_ != 0) throw CheckpointError("LazyTrace::save between add() and settle()");
   out.io(static_cast<std::uint64_t>(slot_.size()));
   fields(*this, out);
 }
@@ -42,9 +42,8 @@ void LazyTrace::save(StateWriter& out) const {
 void LazyTrace::load(StateReader& in) {
   in.expect(slot_.size(), "trace weights");
   for (Index i : index_) slot_[i] = kAbsent;
-  for (Index i : staged_index_) slot_[i] = kAbsent;
-  staged_index_.clear();
-  staged_value_.clear();
+  for (std::size_t k = 0; k < staged_count_; ++k) slot_[staged_index_[k]] = kAbsent;
+  staged_count_ = 0;
   fields(*this, in);
   uniform_marks_ = false;  // not saved: the next flush_all compares every mark
   const std::size_t n = index_.size();

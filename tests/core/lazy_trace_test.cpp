@@ -88,6 +88,38 @@ TEST(LazyTrace, CapKeepsTheLargestMagnitudesAndTheLowerIndexOnTies) {
   EXPECT_EQ(t.value_at(30), 1.0);
 }
 
+// A step may stage more entries than the room a trace makes at construction (cap + 8192):
+// one by one (add) and through an actor's gradient rows. The staging arrays grow, and the cap
+// still keeps the largest magnitudes, ties to the lower index.
+TEST(LazyTrace, StagesMoreEntriesInOneStepThanItsInitialRoom) {
+  constexpr Index kMemory = 40000;
+  LazyTrace e(kMemory, params(5, 0));
+  e.decay(1);
+  for (Index i = 0; i < 20000; ++i) e.add(i, i == 12345 ? Real(3) : Real(1));
+  e.settle();
+  EXPECT_EQ(e.size(), 5u);
+  EXPECT_EQ(e.evictions(), 19995u);
+  EXPECT_EQ(e.value_at(12345), 3.0);
+  for (Index i = 0; i < 4; ++i) EXPECT_EQ(e.value_at(i), 1.0) << i;
+  EXPECT_EQ(e.value_at(4), 0.0);
+  // 1500 rows of 12 actions, 18000 fresh entries of one magnitude: none is a sure loser, so all
+  // are staged, beyond the room (5 + 8192) that the trace made.
+  constexpr Index kActions = 12;
+  SparseVector rows(1500);
+  for (Index r = 0; r < 1500; ++r) rows.push(2000 + r, 1);
+  Real g[kActions];
+  for (Index b = 0; b < kActions; ++b) g[b] = b % 2 == 0 ? Real(0.5) : Real(-0.5);
+  LazyTrace a(static_cast<std::size_t>(3500) * kActions, params(5, 0));
+  NoTraceListener quiet;
+  a.decay(1);
+  a.add_gradient_rows(rows, kActions, 1, g, quiet);
+  a.settle();
+  EXPECT_EQ(a.size(), 5u);
+  EXPECT_EQ(a.evictions(), 17995u);
+  for (Index b = 0; b < 5; ++b) EXPECT_EQ(a.value_at(2000 * kActions + b), g[b]) << b;  // the lowest indices
+  EXPECT_EQ(a.value_at(2000 * kActions + 5), 0.0);
+}
+
 TEST(LazyTrace, ThresholdDropsDecayedEntriesButKeepsFreshOnes) {
   LazyTrace e(10, params(100, 0.1));
   step(e, 1, features({{1, 1}, {2, 0.05}}), 1.0);  // 0.05 is fresh: kept this step (as SparseTrace)
