@@ -110,6 +110,9 @@ void OffPAC::fields(Self& self, Archive& a) {
 
 void OffPAC::save(StateWriter& out) const { fields(*this, out); }
 
-void OffPAC::load(StateReader& in) { fields(*this, in); }
+void OffPAC::load(StateReader& in) {
+  cached_.valid = false;
+  fields(*this, in);
+}
 
 }  // namespace horde

@@ -1,5 +1,7 @@
 #include "core/learners/off_pac.h"
 
+#include <algorithm>
+#include <cstring>
 #include <string_view>
 
 #include "core/check.h"
@@ -37,6 +39,7 @@ OffPAC::OffPAC(const OffPACParams& params)
 void OffPAC::start_episode() {
   critic_.start_episode();
   actor_.start_episode();
+  cached_.valid = false;
 }
 
 Real OffPAC::predict(const SparseVector& phi) const noexcept {
@@ -45,12 +48,24 @@ Real OffPAC::predict(const SparseVector& phi) const noexcept {
   return sum;
 }
 
-void OffPAC::preferences(const SparseVector& psi, std::span<Real> out) const noexcept {
+void OffPAC::preferences(const SparseVector& psi, std::span<Real> out) const {
   actor_.flush_rows(psi, params_.actions);  // logically const: applies deferred updates
   action_values(actor_.theta(), psi, params_.actions, out.data());
+  cached_.indices.assign(psi.indices(), psi.indices() + psi.size());
+  cached_.values.assign(psi.values(), psi.values() + psi.size());
+  cached_.preferences.assign(out.begin(), out.begin() + params_.actions);
+  cached_.valid = true;
 }
 
-void OffPAC::policy(const SparseVector& psi, std::span<Real> out) const noexcept {
+bool OffPAC::cached_for(const SparseVector& psi) const noexcept {
+  // Bitwise equality: a ψ that differs in any way (even -0 for 0) is computed afresh.
+  const std::size_t n = psi.size();
+  return cached_.valid && cached_.indices.size() == n &&
+         std::memcmp(cached_.indices.data(), psi.indices(), n * sizeof(Index)) == 0 &&
+         std::memcmp(cached_.values.data(), psi.values(), n * sizeof(Real)) == 0;
+}
+
+void OffPAC::policy(const SparseVector& psi, std::span<Real> out) const {
   preferences(psi, out);
   gibbs_probabilities(out.data(), params_.actions, Real(1), out.data());
 }
@@ -77,9 +92,15 @@ Real OffPAC::update(const SparseVector& phi, const SparseVector& phi_next, const
   if (t.gamma_next != 0) require_indices_below(where, "phi_next", phi_next, params_.critic_memory);
   require_indices_below(where, "psi", psi, params_.actor_state_memory);
   actor_.prefetch_trace_rows(psi, params_.actions);  // read by actor_step, after the critic's work
-  // π(·|S_t) with u before the update, from exact rows of u.
-  actor_.flush_rows(psi, params_.actions);
-  action_values(actor_.theta(), psi, params_.actions, pi_.data());
+  // π(·|S_t) with u before the update, from exact rows of u (or from the preferences the agent
+  // has just asked for, when they are of this ψ and u has not changed since).
+  if (cached_for(psi)) {
+    std::copy(cached_.preferences.begin(), cached_.preferences.end(), pi_.begin());
+  } else {
+    actor_.flush_rows(psi, params_.actions);
+    action_values(actor_.theta(), psi, params_.actions, pi_.data());
+  }
+  cached_.valid = false;  // the actor step below changes u
   gibbs_probabilities(pi_.data(), params_.actions, Real(1), pi_.data());
   rho_ = pi_[action] / behaviour_prob;
   const Real delta = critic_step(phi, phi_next, t);
@@ -125,6 +146,7 @@ void OffPAC::actor_step(const SparseVector& psi, Index action, Real delta, const
 
 void OffPAC::set_actor_weights(std::span<const Real> u) {
   require_size("OffPAC::set_actor_weights", "actor weights", u.size(), actor_.memory());
+  cached_.valid = false;
   actor_.set_theta(u);
 }
 

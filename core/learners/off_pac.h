@@ -54,8 +54,8 @@ class OffPAC {
 
   void start_episode();                                          // clears both traces
   Real predict(const SparseVector& phi) const noexcept;          // critic vᵀφ(s)
-  void preferences(const SparseVector& psi, std::span<Real> out) const noexcept;  // out[a] = uᵀψ(s, a), size A
-  void policy(const SparseVector& psi, std::span<Real> out) const noexcept;       // out[a] = π(a|s), size A
+  void preferences(const SparseVector& psi, std::span<Real> out) const;  // out[a] = uᵀψ(s, a), size A
+  void policy(const SparseVector& psi, std::span<Real> out) const;       // out[a] = π(a|s), size A
   // One step: phi, phi_next = critic features φ(S_t), φ(S_{t+1}); psi = actor state features
   // at S_t; action = A_t; behaviour_prob = π_b(A_t|S_t) in (0, 1]; returns the critic's δ.
   // InvalidParameter if action >= A, behaviour_prob is not in (0, 1] or t is out of domain.
@@ -84,6 +84,18 @@ class OffPAC {
   std::vector<Real> pi_;        // π(·|S_t), A entries (scratch, no allocation per step)
   std::vector<Real> gradient_;  // [b = A] − π(b|S_t) for each action b: ∇log π per unit of ψ (scratch)
   Real rho_ = 0;
+
+  // The last preferences() (or policy()) answer, for an update() that follows with the same ψ
+  // while u is unchanged, as in an agent's act-then-learn step: its 12·|ψ| row reads are then
+  // done once, not twice. Derived state: not saved; anything that changes u drops it.
+  struct CachedPreferences {
+    std::vector<Index> indices;     // ψ's indices and values, as given
+    std::vector<Real> values;
+    std::vector<Real> preferences;  // uᵀψ(s, a), A entries
+    bool valid = false;
+  };
+  mutable CachedPreferences cached_;
+  bool cached_for(const SparseVector& psi) const noexcept;  // cached_ holds uᵀψ for exactly this ψ
 
  public:
   // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.

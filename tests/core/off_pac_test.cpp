@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/rng.h"
 #include "learner_test_data.h"
 
 namespace horde {
@@ -122,6 +123,62 @@ TEST(OffPAC, ActorTraceDecayOptions) {
   run_episode(constant);
   expect_near_all(constant.actor_weights(), {0.19255901098882233, -0.1682702312806525, 0.4757112202918302,
                                              -0.08241359172957113, 0.5811494076587694, -0.49873581592919825});
+}
+
+// update() reuses the preferences of a preferences() call just before it only when they are of
+// the same ψ and u has not changed: an agent asking first (sometimes for another state, once
+// with the same vector refilled, once around new weights) learns bit for bit what one that
+// never asks learns, also when it updates twice from one state.
+TEST(OffPAC, UpdateAfterPreferencesLearnsWhatUpdateAloneLearns) {
+  OffPACParams p = params();
+  p.critic_memory = 40;
+  p.actor_state_memory = 20;
+  p.alpha_u = 0.05;
+  p.actor_trace.cap = 25;  // below 3 actions × 10 features: the cap at work too
+  OffPAC asking(p), silent(p);
+  Rng rng(5);
+  auto random_features = [&](Index memory) {
+    SparseVector v(10);
+    for (Index k = 0; k < 10; ++k) v.push(static_cast<Index>(rng.below(memory)), static_cast<Real>(rng.uniform(0.5, 1.5)));
+    return v;
+  };
+  std::vector<Real> prefs(3), probs(3);
+  SparseVector psi = random_features(20);
+  for (int t = 0; t < 300; ++t) {
+    const SparseVector phi = random_features(40), phi_next = random_features(40);
+    const SparseVector other = random_features(20);
+    if (t % 7 == 3) {
+      asking.preferences(other, prefs);  // another state: no reuse
+    } else if (t % 7 == 5) {
+      asking.preferences(psi, prefs);
+      psi = random_features(20);  // the same vector refilled before the update: no reuse
+    } else {
+      asking.policy(psi, probs);
+    }
+    if (t == 151) {  // (151 % 7 == 4: the call was for psi)
+      std::vector<Real> u(60);
+      for (Real& x : u) x = static_cast<Real>(rng.uniform(-0.5, 0.5));
+      asking.set_actor_weights(u);  // after the call: the cached preferences are stale
+      silent.set_actor_weights(u);
+    }
+    Transition tr;
+    tr.gamma = tr.gamma_next = 0.9;
+    tr.lambda = tr.lambda_next = 0.7;
+    tr.reward = static_cast<Real>(rng.normal(0, 1));
+    const Index action = static_cast<Index>(rng.below(3));
+    const Real da = asking.update(phi, phi_next, psi, action, 0.4, tr);
+    const Real ds = silent.update(phi, phi_next, psi, action, 0.4, tr);
+    ASSERT_EQ(da, ds) << "step " << t;
+    ASSERT_EQ(asking.last_rho(), silent.last_rho()) << "step " << t;
+    if (t % 11 == 0) {  // a second update from the same state: u has changed since the call
+      ASSERT_EQ(asking.update(phi, phi_next, psi, action, 0.4, tr), silent.update(phi, phi_next, psi, action, 0.4, tr));
+      ASSERT_EQ(asking.last_rho(), silent.last_rho()) << "step " << t;
+    }
+    psi = random_features(20);
+  }
+  const auto ua = asking.actor_weights(), us = silent.actor_weights();
+  ASSERT_EQ(ua.size(), us.size());
+  for (std::size_t i = 0; i < ua.size(); ++i) EXPECT_EQ(ua[i], us[i]) << i;
 }
 
 TEST(OffPAC, RejectsBadParametersAndInputs) {
