@@ -1,5 +1,6 @@
 #include "core/sparse_vector.h"
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,12 @@ SparseVector::SparseVector(std::size_t capacity) : index_(capacity), value_(capa
 
 void SparseVector::throw_full() const {
   throw std::length_error("SparseVector::push: capacity " + std::to_string(index_.size()) + " exceeded");
+}
+
+bool SparseVector::same_entries(const SparseVector& other) const noexcept {
+  // Bitwise, so that a value that differs in any way (even -0 against 0, or another NaN) differs.
+  return size_ == other.size_ && std::memcmp(index_.data(), other.index_.data(), size_ * sizeof(Index)) == 0 &&
+         std::memcmp(value_.data(), other.value_.data(), size_ * sizeof(Real)) == 0;
 }
 
 void SparseVector::copy_from(const SparseVector& other) {

@@ -27,6 +27,7 @@ class SparseVector {
     max_index_ = index > max_index_ ? index : max_index_;
   }
   void copy_from(const SparseVector& other);           // same entries; throws if other is larger than capacity
+  bool same_entries(const SparseVector& other) const noexcept;  // the same (index, value) pairs in order, bit for bit
 
   std::size_t size() const noexcept { return size_; }          // number of stored entries
   std::size_t capacity() const noexcept { return index_.size(); }

@@ -96,9 +96,9 @@ void LazyTrace::renormalise_storage() noexcept {
 }
 
 void LazyTrace::grow_staging(std::size_t room) {
-  staged_room_ = std::max(room, 2 * staged_room_);
-  staged_index_.resize(staged_room_);
-  staged_value_.resize(staged_room_);
+  const std::size_t size = std::max(room, 2 * staged_index_.size());
+  staged_index_.resize(size);
+  staged_value_.resize(size);
 }
 
 void LazyTrace::insert_staged(std::size_t k) {

@@ -178,11 +178,16 @@ class LazyTrace {
   void set_stored(std::size_t k, Real old, Real updated) noexcept;  // stored entry k: old -> updated, touched now, histogram kept
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   void stage(Index i, std::int32_t& slot, Real stored) {  // absent i (slot = slot_[i]) becomes a staged entry
-    if (staged_count_ == staged_room_) grow_staging(staged_count_ + 1);
-    slot = -2 - static_cast<std::int32_t>(staged_count_);
-    staged_index_[staged_count_] = i;
-    staged_value_[staged_count_] = stored;
-    ++staged_count_;
+    if (staged_count_ == staged_index_.size()) grow_staging(staged_count_ + 1);
+    stage_at(i, slot, stored, staged_index_.data(), staged_value_.data(), staged_count_);
+  }
+  // stage()'s writes, into arrays with room for entry `count`, which then counts it: a pass that
+  // made room first passes its own local count, which stays in a register.
+  static void stage_at(Index i, std::int32_t& slot, Real stored, Index* index, Real* value, std::size_t& count) noexcept {
+    slot = -2 - static_cast<std::int32_t>(count);
+    index[count] = i;
+    value[count] = stored;
+    ++count;
   }
   void grow_staging(std::size_t room);  // staged arrays hold at least room entries (rare: beyond the initial room)
   // Stored entry k (index i) brought up to date: its pending update to the listener, its mark
@@ -237,7 +242,6 @@ class LazyTrace {
   std::vector<Index> staged_index_;     // their indices
   std::vector<Real> staged_value_;      // their stored values
   std::size_t staged_count_ = 0;
-  std::size_t staged_room_ = 0;         // == staged_index_.size() (kept apart: stage() tests it)
   std::vector<std::int32_t> staged_bin_;  // their bins in select_evictions (-1: dropped)
   std::vector<std::uint32_t> bins_;     // histogram of bin_of(stored) over the stored (and counted staged) entries
   std::vector<std::uint32_t> groups_;   // sums of bins_ over groups of 64
@@ -584,7 +588,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   }
   if (row_fresh_.size() < n) row_fresh_.resize(n);  // rare: more rows than ever before
   std::uint32_t* row_fresh = row_fresh_.data();
-  if (staged_room_ < n * actions) grow_staging(n * actions);  // pass 2 appends without checks
+  if (staged_index_.size() < n * actions) grow_staging(n * actions);  // pass 2 appends without checks
   // After flush_all() (an actor's step) the stored adds need no flush; and no entry can be dead
   // (may_filter), so add_to_live() gives what add() would.
   const bool nothing_pending = nothing_pending_;
@@ -717,12 +721,9 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
       decided_x = x;
     }
     slots[std::countr_zero(fresh_bits)] = kAbsent;  // the row's mark from pass 1
-    for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {  // stage(), appending at the cursor
+    for (std::uint32_t m = fresh_bits & ~drops; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
-      slots[b] = -2 - static_cast<std::int32_t>(staged);
-      staged_index[staged] = first + b;
-      staged_value[staged] = action_value[b];
-      ++staged;
+      stage_at(first + b, slots[b], action_value[b], staged_index, staged_value, staged);
     }
     if constexpr (!kIgnoresDrops<L>) {
       for (std::uint32_t m = fresh_bits & drops; m != 0; m &= m - 1) {

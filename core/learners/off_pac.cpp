@@ -1,7 +1,6 @@
 #include "core/learners/off_pac.h"
 
 #include <algorithm>
-#include <cstring>
 #include <string_view>
 
 #include "core/check.h"
@@ -51,18 +50,10 @@ Real OffPAC::predict(const SparseVector& phi) const noexcept {
 void OffPAC::preferences(const SparseVector& psi, std::span<Real> out) const {
   actor_.flush_rows(psi, params_.actions);  // logically const: applies deferred updates
   action_values(actor_.theta(), psi, params_.actions, out.data());
-  cached_.indices.assign(psi.indices(), psi.indices() + psi.size());
-  cached_.values.assign(psi.values(), psi.values() + psi.size());
+  if (cached_.psi.capacity() < psi.size()) cached_.psi = SparseVector(psi.size());  // rare: a longer ψ than before
+  cached_.psi.copy_from(psi);
   cached_.preferences.assign(out.begin(), out.begin() + params_.actions);
   cached_.valid = true;
-}
-
-bool OffPAC::cached_for(const SparseVector& psi) const noexcept {
-  // Bitwise equality: a ψ that differs in any way (even -0 for 0) is computed afresh.
-  const std::size_t n = psi.size();
-  return cached_.valid && cached_.indices.size() == n &&
-         std::memcmp(cached_.indices.data(), psi.indices(), n * sizeof(Index)) == 0 &&
-         std::memcmp(cached_.values.data(), psi.values(), n * sizeof(Real)) == 0;
 }
 
 void OffPAC::policy(const SparseVector& psi, std::span<Real> out) const {
@@ -94,7 +85,7 @@ Real OffPAC::update(const SparseVector& phi, const SparseVector& phi_next, const
   actor_.prefetch_trace_rows(psi, params_.actions);  // read by actor_step, after the critic's work
   // π(·|S_t) with u before the update, from exact rows of u (or from the preferences the agent
   // has just asked for, when they are of this ψ and u has not changed since).
-  if (cached_for(psi)) {
+  if (cached_.valid && cached_.psi.same_entries(psi)) {
     std::copy(cached_.preferences.begin(), cached_.preferences.end(), pi_.begin());
   } else {
     actor_.flush_rows(psi, params_.actions);

@@ -89,13 +89,11 @@ class OffPAC {
   // while u is unchanged, as in an agent's act-then-learn step: its 12·|ψ| row reads are then
   // done once, not twice. Derived state: not saved; anything that changes u drops it.
   struct CachedPreferences {
-    std::vector<Index> indices;     // ψ's indices and values, as given
-    std::vector<Real> values;
+    SparseVector psi;               // ψ as given
     std::vector<Real> preferences;  // uᵀψ(s, a), A entries
     bool valid = false;
   };
   mutable CachedPreferences cached_;
-  bool cached_for(const SparseVector& psi) const noexcept;  // cached_ holds uᵀψ for exactly this ψ
 
  public:
   // Checkpoints (learner_state.cpp): load() into an object built with the same parameters.

@@ -47,6 +47,26 @@ TEST(SparseVector, MaxIndexFollowsPushClearAndCopy) {
   EXPECT_EQ(copy.max_index(), 4u);
 }
 
+TEST(SparseVector, SameEntriesComparesPairsInOrderBitForBit) {
+  SparseVector a(4), b(8);  // capacities may differ
+  a.push(3, 0.5);
+  a.push(7, 1);
+  b.push(3, 0.5);
+  b.push(7, 1);
+  EXPECT_TRUE(a.same_entries(b));
+  b.push(9, 1);  // one more entry
+  EXPECT_FALSE(a.same_entries(b));
+  b.clear();
+  b.push(7, 1);  // the same pairs in another order
+  b.push(3, 0.5);
+  EXPECT_FALSE(a.same_entries(b));
+  SparseVector zero(1), negative_zero(1);
+  zero.push(1, Real(0));
+  negative_zero.push(1, -Real(0));
+  EXPECT_FALSE(zero.same_entries(negative_zero));  // equal as numbers, not as bits
+  EXPECT_TRUE(SparseVector(2).same_entries(SparseVector(5)));  // both empty
+}
+
 TEST(SparseVector, CopyFromRejectsTooManyEntries) {
   SparseVector big(3), small(2);
   big.push(1);
