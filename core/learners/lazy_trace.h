@@ -129,6 +129,16 @@ class LazyTrace {
   template <class L>
   void flush_all(L& listener);        // applies every pending update (O(entries))
   double pending(Index i) const noexcept;  // stored_i·(S − mark_i): θ_i(true) = θ_i + α·pending(i)
+  // pending() with the arrays and S read once, for a loop over many indices that writes
+  // nothing of the trace meanwhile (through the members, the compiler reloads them per index).
+  struct PendingReader {
+    const std::int32_t* slot;
+    const Real* stored;
+    const double* mark;
+    double sum;
+    double operator()(Index i) const noexcept;  // pending(i)
+  };
+  PendingReader pending_reader() const noexcept { return {slot_.data(), stored_.data(), mark_.data(), accumulated_}; }
   void prefetch(Index i) const noexcept { prefetch_for_read(slot_.data() + i); }  // i's slot, soon read
 
   // ---- reading e ----
@@ -359,12 +369,14 @@ inline Real LazyTrace::stored_at(Index i) const noexcept {
   return staged_value_[static_cast<std::size_t>(-2 - pos)];  // between add() and settle()
 }
 
-inline double LazyTrace::pending(Index i) const noexcept {
-  const std::int32_t pos = slot_[i];
+inline double LazyTrace::PendingReader::operator()(Index i) const noexcept {
+  const std::int32_t pos = slot[i];
   if (pos < 0) return 0;  // absent, or staged in this step (nothing accumulated since)
   const std::size_t k = static_cast<std::size_t>(pos);
-  return static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]);
+  return static_cast<double>(stored[k]) * (sum - mark[k]);
 }
+
+inline double LazyTrace::pending(Index i) const noexcept { return pending_reader()(i); }
 
 template <class L>
 inline void LazyTrace::catch_up(std::size_t k, Index i, L& listener) {
@@ -542,11 +554,57 @@ Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, R
     }
     return visit;
   }
+  if (params_.kind == TraceKind::replacing) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const Index i = idx[k] * stride + offset;
+      const StoredChange change = add(i, c * val[k], listener);  // flushes i first
+      visit(i, val[k], change);
+    }
+    return visit;
+  }
+  // Accumulating: add() for each entry, with the arrays, S and the step in locals. Through the
+  // members every store (stored value, mark, weights) would make the compiler reload them.
+  const std::int32_t* slot = slot_.data();
+  Real* stored = stored_.data();
+  double* mark = mark_.data();
+  std::uint64_t* touched = touched_.data();
+  std::uint32_t* bins = bins_.data();
+  std::uint32_t* groups = groups_.data();
+  const double sum = accumulated_;
+  const std::uint64_t step = step_;
+  const Real dead_below = dead_below_, inverse_scale = inverse_scale_;
+  L flusher = listener;  // a copy (listeners hold pointers) that can live in registers
+  bool caught_up = false;
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = idx[k] * stride + offset;
-    const StoredChange change = add(i, c * val[k], listener);  // flushes i first
-    visit(i, val[k], change);
+    const Real value = c * val[k];
+    const Real delta = value * inverse_scale;
+    const std::int32_t pos = slot[i];
+    if (pos < 0) {  // absent or staged: add()'s own path
+      visit(i, val[k], add_unstored(i, pos, value, delta));
+      continue;
+    }
+    const std::size_t at = static_cast<std::size_t>(pos);
+    const Real old = stored[at];
+    if (mark[at] != sum) {  // catch_up(): the weights first, before stored_at changes
+      flusher.flush(i, static_cast<double>(old) * (sum - mark[at]));
+      mark[at] = sum;
+      caught_up = true;
+    }
+    const bool dead = touched[at] != step && std::abs(old) < dead_below;  // see add()
+    const Real updated = dead ? delta : old + delta;
+    stored[at] = updated;
+    touched[at] = step;
+    const int before = bin_of(old), after = bin_of(updated);
+    if (before != after) {  // count(), on the local pointers
+      --bins[before];
+      --groups[before >> kGroupBits];
+      ++bins[after];
+      ++groups[after >> kGroupBits];
+    }
+    visit(i, val[k], StoredChange{old, updated});
   }
+  if (caught_up) uniform_marks_ = false;
   return visit;
 }
 

@@ -113,7 +113,7 @@ class TracedWeights {
     void rescaled(Real factor) noexcept;
     void cleared() noexcept;
   };
-  // The part of Listener that LazyTrace::flush_all uses, with the pointers and step sizes
+  // The part of Listener that LazyTrace::flush_all and add_each use, with the pointers and step sizes
   // copied in, so that its loop keeps them in registers.
   struct WeightsOnly {
     Real* theta;
@@ -265,7 +265,9 @@ inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) co
 
 inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c,
                                               Real* w_dot) {
-  Listener l = listener();
+  // add_each() only flushes: a listener with the pointers and step sizes copied in keeps them
+  // in registers through its loop.
+  WeightsOnly l{theta_.data(), with_correction_ ? w_.data() : nullptr, alpha_theta_, alpha_w_};
   if (with_correction_) {
     const CorrectedSums sums = e_.add_each(phi, stride, offset, c, l, CorrectedSums{theta_.data(), w_.data()});
     e_dot_w_ += sums.e_dot_w;
@@ -281,10 +283,13 @@ inline Real TracedWeights::dot(const SparseVector& phi, Index stride, Index offs
   const Index* idx = phi.indices();
   const Real* val = phi.values();
   const Real* theta = theta_.data();
+  const LazyTrace::PendingReader pending = e_.pending_reader();
+  const double alpha_theta = alpha_theta_;
+  const std::size_t n = phi.size();
   Real sum = 0;
-  for (std::size_t k = 0; k < phi.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const Index i = idx[k] * stride + offset;
-    sum += val[k] * (theta[i] + static_cast<Real>(alpha_theta_ * e_.pending(i)));
+    sum += val[k] * (theta[i] + static_cast<Real>(alpha_theta * pending(i)));
   }
   return sum;
 }
@@ -298,11 +303,13 @@ inline void TracedWeights::add_theta_scaled(const SparseVector& phi, Index strid
 inline void TracedWeights::add_w_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept {
   const Index* idx = phi.indices();
   const Real* val = phi.values();
+  const std::size_t n = phi.size();
+  Real* w = w_.data();
   double e_dot_w = 0;
-  for (std::size_t k = 0; k < phi.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const Index i = idx[k] * stride + offset;
     const Real amount = c * val[k];
-    w_[i] += amount;
+    w[i] += amount;
     e_dot_w += static_cast<double>(e_.stored_at(i)) * amount;
   }
   e_dot_w_ += e_dot_w;
