@@ -342,6 +342,50 @@ void BM_StraightforwardOffPAC(benchmark::State& state) {
   }
 }
 
+// A floor for any eager design of GTD(λ): only the pass that an eager trace makes over its
+// entries every step (eᵀw, then w += a·e and θ += b·e at each stored index), nothing else. The
+// traces are those of the benchmark's stream (SparseTrace, cap 2000, γλ = 0.64), recorded
+// before timing; the pass reads each step's recorded entries as a real trace's arrays would be.
+void BM_EagerTracePassAlone(benchmark::State& state) {
+  const auto active = static_cast<std::size_t>(state.range(0));
+  const auto phis = random_walk_features(active, kMemory, 1);
+  SparseTrace e(kMemory, 2000);
+  std::vector<std::vector<Index>> indices(kSequence);
+  std::vector<std::vector<Real>> values(kSequence);
+  for (std::size_t warm = 0; warm < 2; ++warm)  // the second cycle starts from a full trace
+    for (std::size_t t = 0; t < kSequence; ++t) {
+      e.scale_and_add(0.64f, phis[t], 1);
+      indices[t].assign(e.indices(), e.indices() + e.size());
+      values[t].assign(e.values(), e.values() + e.size());
+    }
+  std::vector<Real> theta(kMemory, 0), w(kMemory, 0);
+  const Real a = 1e-9f, b = 1e-5f;
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const Index* idx = indices[t % kSequence].data();
+    const Real* val = values[t % kSequence].data();
+    const std::size_t n = indices[t % kSequence].size();
+    Real ew0 = 0, ew1 = 0;  // two sums, so that the adds do not wait on one another
+    std::size_t k = 0;
+    for (; k + 1 < n; k += 2) {
+      ew0 += val[k] * w[idx[k]];
+      ew1 += val[k + 1] * w[idx[k + 1]];
+      w[idx[k]] += a * val[k];
+      w[idx[k + 1]] += a * val[k + 1];
+      theta[idx[k]] += b * val[k];
+      theta[idx[k + 1]] += b * val[k + 1];
+    }
+    for (; k < n; ++k) {
+      ew0 += val[k] * w[idx[k]];
+      w[idx[k]] += a * val[k];
+      theta[idx[k]] += b * val[k];
+    }
+    benchmark::DoNotOptimize(ew0 + ew1);
+    ++t;
+  }
+  state.counters["trace"] = static_cast<double>(indices[kSequence - 1].size());
+}
+
 BENCHMARK(BM_TDLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_GTDLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_EmphaticTD)->Arg(289)->Arg(609);
@@ -351,6 +395,7 @@ BENCHMARK(BM_OffPAC)->Arg(289)->Arg(609);
 BENCHMARK(BM_StraightforwardGTD)->Arg(289)->Arg(609);
 BENCHMARK(BM_StraightforwardGreedyGQ)->Arg(289)->Arg(609);
 BENCHMARK(BM_StraightforwardOffPAC)->Arg(289)->Arg(609);
+BENCHMARK(BM_EagerTracePassAlone)->Arg(289)->Arg(609);
 
 }  // namespace
 }  // namespace horde
