@@ -211,6 +211,7 @@ class LazyTrace {
   // pending and entry k cannot be dead: the same result without add()'s checks.
   void add_to_live(std::size_t k, Real value) noexcept;
   static constexpr Index kMostRowActions = 32;  // add_gradient_rows' shortcut: a row's slots fit a 32-bit mask
+  static constexpr std::size_t kRowsAhead = 4;   // add_gradient_rows' pass 1 prefetches the slots of row k + this
   // Bits b < actions of a row of slots: stored (slot >= 0) and absent (kAbsent).
   static void row_masks(const std::int32_t* slots, Index actions, std::uint32_t& stored, std::uint32_t& absent) noexcept;
   // add_gradient_rows' second pass for rows that repeat: the stored entries have their adds;
@@ -680,6 +681,11 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
+    if (k + kRowsAhead < n) {  // into L1 a few rows ahead: a learner prefetches every row a step earlier (OffPAC::update), often out of L1 by now
+      const std::int32_t* ahead = slot_.data() + idx[k + kRowsAhead] * actions;
+      prefetch_for_read(ahead);
+      prefetch_for_read(ahead + actions - 1);
+    }
     if (!looked_up || !(x == slots_x)) {
       fold_per_action();
       nonzero = 0;
