@@ -53,7 +53,9 @@ class StateReader;  // core/horde/state_archive.h
 class StateWriter;
 
 // What a LazyTrace tells its learner. A learner passes its own struct with these members;
-// this one ignores everything (a trace used on its own, e.g. as a monitor's input).
+// this one ignores everything (a trace used on its own, e.g. as a monitor's input). A
+// listener only points at the learner's state, so the trace may copy it (add_each does,
+// to keep it in registers).
 struct NoTraceListener {
   void flush(Index, double) noexcept {}  // apply the pending update: θ_i += α·pending for each vector
   void dropped(Index, Real) noexcept {}  // entry i with this stored value left the trace
