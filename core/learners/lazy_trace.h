@@ -589,7 +589,7 @@ Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, R
     }
     const std::size_t at = static_cast<std::size_t>(pos);
     const Real old = stored[at];
-    if (mark[at] != sum) {  // catch_up(): the weights first, before stored_at changes
+    if (mark[at] != sum) {  // catch_up(): the weights catch up before the stored value changes
       flusher.flush(i, static_cast<double>(old) * (sum - mark[at]));
       mark[at] = sum;
       caught_up = true;
@@ -683,7 +683,9 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     const Real x = c * val[k];
     const Index first = idx[k] * actions;
     std::int32_t* slots = slot_.data() + first;
-    if (k + kRowsAhead < n) {  // into L1 a few rows ahead: a learner prefetches every row a step earlier (OffPAC::update), often out of L1 by now
+    // Into L1 a few rows ahead: OffPAC::update prefetches every row a critic step earlier,
+    // and by now the critic's traffic has often pushed them out of L1.
+    if (k + kRowsAhead < n) {
       const std::int32_t* ahead = slot_.data() + idx[k + kRowsAhead] * actions;
       prefetch_for_read(ahead);
       prefetch_for_read(ahead + actions - 1);
