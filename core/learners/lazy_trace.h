@@ -142,6 +142,10 @@ class LazyTrace {
   };
   PendingReader pending_reader() const noexcept { return {slot_.data(), stored_.data(), mark_.data(), accumulated_}; }
   void prefetch(Index i) const noexcept { prefetch_for_read(slot_.data() + i); }  // i's slot, soon read
+  void prefetch_row(Index first, Index count) const noexcept {  // the slots first .. first + count − 1 (count >= 1)
+    prefetch(first);
+    prefetch(first + count - 1);  // a row may end on the next cache line
+  }
 
   // ---- reading e ----
   std::size_t size() const noexcept { return index_.size(); }       // stored entries (all live after settle())
@@ -186,8 +190,32 @@ class LazyTrace {
   static int bin_of(Real stored) noexcept;     // 8 exponent and 4 mantissa bits of |stored|: monotone
   static int digit_of(Real stored, int level) noexcept;  // level-th group of bits below the bin's: monotone inside it
   static constexpr int kLevels = sizeof(Real) == 4 ? 2 : 5;  // digit levels below the bin
-  void count(int bin, int delta) noexcept;     // histogram update
-  void set_stored(std::size_t k, Real old, Real updated) noexcept;  // stored entry k: old -> updated, touched now, histogram kept
+  void count(int bin, int delta) noexcept { count_in(bins_.data(), groups_.data(), bin, delta); }  // histogram update
+  static void count_in(std::uint32_t* bins, std::uint32_t* groups, int bin, int delta) noexcept;  // count() on these arrays
+  // The packed arrays, the histogram, S and the step as one value: the step of add() for a
+  // stored entry, written once. add() makes one per call; add_each keeps one in registers for
+  // its whole loop (through the members, every store would make the compiler reload them).
+  struct StoredArrays {
+    Real* stored;
+    double* mark;
+    std::uint64_t* touched;
+    std::uint32_t* bins;
+    std::uint32_t* groups;
+    double sum;        // S
+    std::uint64_t step;
+    Real dead_below;
+    bool replacing;
+    template <class L>
+    bool catch_up(std::size_t k, Index i, L& listener) const;  // entry k's pending update flushed; true if there was one
+    void set(std::size_t k, Real old, Real updated) const noexcept;  // stored entry k: old -> updated, touched now, histogram kept
+    // add(i, ·) for stored entry k with delta in stored units; caught_up |= its catch-up flushed.
+    template <class L>
+    StoredChange add(std::size_t k, Index i, Real delta, L& listener, bool& caught_up) const;
+  };
+  StoredArrays stored_arrays() noexcept {
+    return {stored_.data(), mark_.data(), touched_.data(), bins_.data(), groups_.data(), accumulated_, step_,
+            dead_below_, params_.kind == TraceKind::replacing};
+  }
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
   void stage(Index i, std::int32_t& slot, Real stored) {  // absent i (slot = slot_[i]) becomes a staged entry
     if (staged_count_ == staged_index_.size()) grow_staging(staged_count_ + 1);
@@ -209,9 +237,13 @@ class LazyTrace {
   void catch_up(std::size_t k, Index i, L& listener);
   template <class L>
   void add_to_row(Index i, std::int32_t& slot, Real value, L& listener);  // add_row's step for one entry (slot = slot_[i])
+  // add(), not inlined: for the rare branch of a hot loop, whose registers it would otherwise crowd.
+  template <class L>
+  [[gnu::noinline]] void add_out_of_line(Index i, Real value, L& listener) { add(i, value, listener); }
   // add(i, value) for the stored entry at position k of an accumulating trace when nothing is
-  // pending and entry k cannot be dead: the same result without add()'s checks.
-  void add_to_live(std::size_t k, Real value) noexcept;
+  // pending and entry k cannot be dead: the same result without add()'s checks (arrays: this
+  // trace's stored_arrays(), made once for a loop of these).
+  void add_to_live(const StoredArrays& arrays, std::size_t k, Real value) const noexcept;
   static constexpr Index kMostRowActions = 32;  // add_gradient_rows' shortcut: a row's slots fit a 32-bit mask
   static constexpr std::size_t kRowsAhead = 4;   // add_gradient_rows' pass 1 prefetches the slots of row k + this
   // Bits b < actions of a row of slots: stored (slot >= 0) and absent (kAbsent).
@@ -350,19 +382,40 @@ inline int LazyTrace::digit_of(Real stored, int level) noexcept {
 #endif
 }
 
-inline void LazyTrace::count(int bin, int delta) noexcept {
-  bins_[static_cast<std::size_t>(bin)] += static_cast<std::uint32_t>(delta);
-  groups_[static_cast<std::size_t>(bin >> kGroupBits)] += static_cast<std::uint32_t>(delta);
+inline void LazyTrace::count_in(std::uint32_t* bins, std::uint32_t* groups, int bin, int delta) noexcept {
+  bins[static_cast<std::size_t>(bin)] += static_cast<std::uint32_t>(delta);
+  groups[static_cast<std::size_t>(bin >> kGroupBits)] += static_cast<std::uint32_t>(delta);
 }
 
-[[gnu::always_inline]] inline void LazyTrace::set_stored(std::size_t k, Real old, Real updated) noexcept {
-  stored_[k] = updated;
-  touched_[k] = step_;
+[[gnu::always_inline]] inline void LazyTrace::StoredArrays::set(std::size_t k, Real old, Real updated) const noexcept {
+  stored[k] = updated;
+  touched[k] = step;
   const int before = bin_of(old), after = bin_of(updated);
   if (before != after) {
-    count(before, -1);
-    count(after, +1);
+    count_in(bins, groups, before, -1);
+    count_in(bins, groups, after, +1);
   }
+}
+
+template <class L>
+[[gnu::always_inline]] inline bool LazyTrace::StoredArrays::catch_up(std::size_t k, Index i, L& listener) const {
+  if (mark[k] == sum) return false;
+  listener.flush(i, static_cast<double>(stored[k]) * (sum - mark[k]));
+  mark[k] = sum;
+  return true;
+}
+
+template <class L>
+[[gnu::always_inline]] inline StoredChange LazyTrace::StoredArrays::add(std::size_t k, Index i, Real delta, L& listener,
+                                                                        bool& caught_up) const {
+  if (catch_up(k, i, listener)) caught_up = true;  // the weights catch up before stored_k changes
+  const Real old = stored[k];
+  // An untouched entry below the threshold is already dead (SparseTrace drops it on decay):
+  // it restarts from the new value instead of accumulating onto the remainder.
+  const bool dead = touched[k] != step && std::abs(old) < dead_below;
+  const Real updated = (dead || replacing) ? delta : old + delta;
+  set(k, old, updated);
+  return {old, updated};
 }
 
 inline Real LazyTrace::stored_at(Index i) const noexcept {
@@ -383,11 +436,7 @@ inline double LazyTrace::pending(Index i) const noexcept { return pending_reader
 
 template <class L>
 inline void LazyTrace::catch_up(std::size_t k, Index i, L& listener) {
-  if (mark_[k] != accumulated_) {
-    listener.flush(i, static_cast<double>(stored_[k]) * (accumulated_ - mark_[k]));
-    mark_[k] = accumulated_;
-    uniform_marks_ = false;  // this mark now differs from the others
-  }
+  if (stored_arrays().catch_up(k, i, listener)) uniform_marks_ = false;  // this mark now differs from the others
 }
 
 template <class L>
@@ -510,15 +559,10 @@ template <class L>
   const std::int32_t pos = slot_[i];
   const Real delta = value * inverse_scale_;
   if (pos >= 0) {
-    const std::size_t k = static_cast<std::size_t>(pos);
-    catch_up(k, i, listener);  // the weights catch up before stored_k changes
-    const Real old = stored_[k];
-    // An untouched entry below the threshold is already dead (SparseTrace drops it on decay):
-    // it restarts from the new value instead of accumulating onto the remainder.
-    const bool dead = touched_[k] != step_ && std::abs(old) < dead_below_;
-    const Real updated = (dead || params_.kind == TraceKind::replacing) ? delta : old + delta;
-    set_stored(k, old, updated);
-    return {old, updated};
+    bool caught_up = false;
+    const StoredChange change = stored_arrays().add(static_cast<std::size_t>(pos), i, delta, listener, caught_up);
+    if (caught_up) uniform_marks_ = false;  // this mark now differs from the others
+    return change;
   }
   return add_unstored(i, pos, value, delta);
 }
@@ -557,25 +601,10 @@ Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, R
     }
     return visit;
   }
-  if (params_.kind == TraceKind::replacing) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const Index i = idx[k] * stride + offset;
-      const StoredChange change = add(i, c * val[k], listener);  // flushes i first
-      visit(i, val[k], change);
-    }
-    return visit;
-  }
-  // Accumulating: add() for each entry, with the arrays, S and the step in locals. Through the
-  // members every store (stored value, mark, weights) would make the compiler reload them.
+  // add() for each entry, with the arrays, S, the step and the listener read once.
   const std::int32_t* slot = slot_.data();
-  Real* stored = stored_.data();
-  double* mark = mark_.data();
-  std::uint64_t* touched = touched_.data();
-  std::uint32_t* bins = bins_.data();
-  std::uint32_t* groups = groups_.data();
-  const double sum = accumulated_;
-  const std::uint64_t step = step_;
-  const Real dead_below = dead_below_, inverse_scale = inverse_scale_;
+  const StoredArrays arrays = stored_arrays();
+  const Real inverse_scale = inverse_scale_;
   L flusher = listener;  // a copy (listeners hold pointers) that can live in registers
   bool caught_up = false;
   for (std::size_t k = 0; k < n; ++k) {
@@ -583,29 +612,9 @@ Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, R
     const Real value = c * val[k];
     const Real delta = value * inverse_scale;
     const std::int32_t pos = slot[i];
-    if (pos < 0) {  // absent or staged: add()'s own path
-      visit(i, val[k], add_unstored(i, pos, value, delta));
-      continue;
-    }
-    const std::size_t at = static_cast<std::size_t>(pos);
-    const Real old = stored[at];
-    if (mark[at] != sum) {  // catch_up(): the weights catch up before the stored value changes
-      flusher.flush(i, static_cast<double>(old) * (sum - mark[at]));
-      mark[at] = sum;
-      caught_up = true;
-    }
-    const bool dead = touched[at] != step && std::abs(old) < dead_below;  // see add()
-    const Real updated = dead ? delta : old + delta;
-    stored[at] = updated;
-    touched[at] = step;
-    const int before = bin_of(old), after = bin_of(updated);
-    if (before != after) {  // count(), on the local pointers
-      --bins[before];
-      --groups[before >> kGroupBits];
-      ++bins[after];
-      ++groups[after >> kGroupBits];
-    }
-    visit(i, val[k], StoredChange{old, updated});
+    const StoredChange change = pos >= 0 ? arrays.add(static_cast<std::size_t>(pos), i, delta, flusher, caught_up)
+                                         : add_unstored(i, pos, value, delta);  // absent or staged
+    visit(i, val[k], change);
   }
   if (caught_up) uniform_marks_ = false;
   return visit;
@@ -653,6 +662,8 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   // After flush_all() (an actor's step) the stored adds need no flush; and no entry can be dead
   // (may_filter), so add_to_live() gives what add() would.
   const bool nothing_pending = nothing_pending_;
+  const StoredArrays arrays = stored_arrays();  // pass 1 inserts nothing: the arrays stay where they are
+
   // Pass 1: stored entries take their adds; fresh ones are only counted, by distinct magnitude
   // (rows with the same x share the magnitudes |x·g_b|: looked up once per x). Each row's
   // lowest fresh slot is marked kCounted, so that a row seen twice is noticed.
@@ -685,11 +696,7 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     std::int32_t* slots = slot_.data() + first;
     // Into L1 a few rows ahead: OffPAC::update prefetches every row a critic step earlier,
     // and by now the critic's traffic has often pushed them out of L1.
-    if (k + kRowsAhead < n) {
-      const std::int32_t* ahead = slot_.data() + idx[k + kRowsAhead] * actions;
-      prefetch_for_read(ahead);
-      prefetch_for_read(ahead + actions - 1);
-    }
+    if (k + kRowsAhead < n) prefetch_row(idx[k + kRowsAhead] * actions, actions);
     if (!looked_up || !(x == slots_x)) {
       fold_per_action();
       nonzero = 0;
@@ -732,9 +739,9 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
     for (std::uint32_t m = stored_bits; m != 0; m &= m - 1) {
       const Index b = static_cast<Index>(std::countr_zero(m));
       if (nothing_pending) {
-        add_to_live(static_cast<std::size_t>(slots[b]), x * g[b]);
+        add_to_live(arrays, static_cast<std::size_t>(slots[b]), x * g[b]);
       } else {
-        add(first + b, x * g[b], listener);
+        add_out_of_line(first + b, x * g[b], listener);
       }
     }
     const std::uint32_t fresh_bits = absent_bits & nonzero;
@@ -808,9 +815,9 @@ void LazyTrace::add_gradient_rows(const SparseVector& rows, Index actions, Real 
   evictions_ += dropped;
 }
 
-inline void LazyTrace::add_to_live(std::size_t k, Real value) noexcept {
-  const Real old = stored_[k];
-  set_stored(k, old, old + value * inverse_scale_);  // as add() computes it
+inline void LazyTrace::add_to_live(const StoredArrays& arrays, std::size_t k, Real value) const noexcept {
+  const Real old = arrays.stored[k];
+  arrays.set(k, old, old + value * inverse_scale_);  // as add() computes it
 }
 
 inline void LazyTrace::row_masks(const std::int32_t* slots, Index actions, std::uint32_t& stored,

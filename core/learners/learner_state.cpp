@@ -41,9 +41,7 @@ void LazyTrace::save(StateWriter& out) const {
 
 void LazyTrace::load(StateReader& in) {
   in.expect(slot_.size(), "trace weights");
-  for (Index i : index_) slot_[i] = kAbsent;
-  for (std::size_t k = 0; k < staged_count_; ++k) slot_[staged_index_[k]] = kAbsent;
-  staged_count_ = 0;
+  clear_storage();  // the slots of what this trace holds now; fields() then replaces everything
   fields(*this, in);
   uniform_marks_ = false;  // not saved: the next flush_all compares every mark
   const std::size_t n = index_.size();

@@ -71,11 +71,7 @@ class TracedWeights {
   // row's slots (a cache miss each) no longer stall that pass.
   void prefetch_trace_rows(const SparseVector& phi, Index actions) const noexcept {
     const Index* idx = phi.indices();
-    for (std::size_t k = 0; k < phi.size(); ++k) {
-      const Index first = idx[k] * actions;
-      e_.prefetch(first);
-      e_.prefetch(first + actions - 1);  // a row may end on the next cache line
-    }
+    for (std::size_t k = 0; k < phi.size(); ++k) e_.prefetch_row(idx[k] * actions, actions);
   }
   void add_theta_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;  // θ += c·φ
   void add_w_scaled(const SparseVector& phi, Index stride, Index offset, Real c) noexcept;      // w += c·φ
