@@ -107,12 +107,13 @@ class LazyTrace {
   template <class L>
   void add_gradient_rows(const SparseVector& rows, Index actions, Real c, const Real* g, L& listener);
   // The learners' fused pass: for each entry k of phi, i = index_k·stride + offset: flushes
-  // i, calls visit(i, x_k, change) with its weights exact and old (change: stored value before
-  // and after), having added c·x_k to e_i. With c = 0 (accumulating) nothing is added and
-  // change is {stored, stored}. visit is taken and returned by value, so that sums it keeps stay
-  // in registers through the loop.
-  template <class L, class Visit>
-  Visit add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit visit);
+  // i through pass.flush() (a listener's flush), calls pass(i, x_k, change) with its weights
+  // exact and old (change: stored value before and after), having added c·x_k to e_i. With
+  // c = 0 (accumulating) nothing is added and change is {stored, stored}. pass is taken and
+  // returned by value, so that the pointers and sums it holds stay in registers through the
+  // loop; one object for both roles, so that it holds each weight pointer once.
+  template <class Pass>
+  Pass add_each(const SparseVector& phi, Index stride, Index offset, Real c, Pass pass);
   template <class L>
   void settle(L& listener);                           // ends the adds: threshold and cap
   void settle() { NoTraceListener l; settle(l); }
@@ -217,6 +218,11 @@ class LazyTrace {
             dead_below_, params_.kind == TraceKind::replacing};
   }
   StoredChange add_unstored(Index i, std::int32_t pos, Real value, Real delta);  // add() for an absent or staged i
+  template <bool kReplacing>
+  StoredChange add_unstored_as(Index i, std::int32_t pos, Real value, Real delta);  // the same, the kind known
+  // add_each's loop with the trace kind known, and with stride 1, offset 0 known when kUnitStride.
+  template <bool kReplacing, bool kUnitStride, class Pass>
+  Pass add_each_as(const SparseVector& phi, Index stride, Index offset, Real c, Pass pass);
   void stage(Index i, std::int32_t& slot, Real stored) {  // absent i (slot = slot_[i]) becomes a staged entry
     if (staged_count_ == staged_index_.size()) grow_staging(staged_count_ + 1);
     stage_at(i, slot, stored, staged_index_.data(), staged_value_.data(), staged_count_);
@@ -568,14 +574,20 @@ template <class L>
 }
 
 inline StoredChange LazyTrace::add_unstored(Index i, std::int32_t pos, Real value, Real delta) {
+  return params_.kind == TraceKind::replacing ? add_unstored_as<true>(i, pos, value, delta)
+                                              : add_unstored_as<false>(i, pos, value, delta);
+}
+
+template <bool kReplacing>
+inline StoredChange LazyTrace::add_unstored_as(Index i, std::int32_t pos, Real value, Real delta) {
   if (pos == kAbsent) {
-    if (value == 0 && params_.kind == TraceKind::accumulating) return {0, 0};  // nothing to store
+    if (value == 0 && !kReplacing) return {0, 0};  // nothing to store
     stage(i, slot_[i], delta);
     return {0, delta};
   }
   Real& staged = staged_value_[static_cast<std::size_t>(-2 - pos)];  // staged earlier in this step
   const Real old = staged;
-  staged = params_.kind == TraceKind::replacing ? delta : staged + delta;
+  staged = kReplacing ? delta : staged + delta;
   return {old, staged};
 }
 
@@ -587,37 +599,49 @@ inline void LazyTrace::add(const SparseVector& phi, Real c) {
   for (std::size_t k = 0; k < phi.size(); ++k) add(idx[k], c * val[k], l);
 }
 
-template <class L, class Visit>
-Visit LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Real c, L& listener, Visit visit) {
+template <class Pass>
+Pass LazyTrace::add_each(const SparseVector& phi, Index stride, Index offset, Real c, Pass pass) {
+  const bool replacing = params_.kind == TraceKind::replacing;
+  if (c == 0 && !replacing) {  // e += 0: flush and visit only
+    const Index* idx = phi.indices();
+    const Real* val = phi.values();
+    for (std::size_t k = 0; k < phi.size(); ++k) {
+      const Index i = idx[k] * stride + offset;
+      flush(i, pass);
+      const Real s = stored_at(i);
+      pass(i, val[k], StoredChange{s, s});
+    }
+    return pass;
+  }
+  // The kind and a unit stride as constants: fewer tests and fewer live registers per entry.
+  const bool unit = stride == 1 && offset == 0;
+  if (replacing)
+    return unit ? add_each_as<true, true>(phi, 1, 0, c, pass) : add_each_as<true, false>(phi, stride, offset, c, pass);
+  return unit ? add_each_as<false, true>(phi, 1, 0, c, pass) : add_each_as<false, false>(phi, stride, offset, c, pass);
+}
+
+template <bool kReplacing, bool kUnitStride, class Pass>
+Pass LazyTrace::add_each_as(const SparseVector& phi, Index stride, Index offset, Real c, Pass pass) {
+  // add() for each entry, with the arrays, S and the step read once.
   const Index* idx = phi.indices();
   const Real* val = phi.values();
   const std::size_t n = phi.size();
-  if (c == 0 && params_.kind == TraceKind::accumulating) {  // e += 0: flush and visit only
-    for (std::size_t k = 0; k < n; ++k) {
-      const Index i = idx[k] * stride + offset;
-      flush(i, listener);
-      const Real s = stored_at(i);
-      visit(i, val[k], StoredChange{s, s});
-    }
-    return visit;
-  }
-  // add() for each entry, with the arrays, S, the step and the listener read once.
   const std::int32_t* slot = slot_.data();
-  const StoredArrays arrays = stored_arrays();
+  StoredArrays arrays = stored_arrays();
+  arrays.replacing = kReplacing;
   const Real inverse_scale = inverse_scale_;
-  L flusher = listener;  // a copy (listeners hold pointers) that can live in registers
   bool caught_up = false;
   for (std::size_t k = 0; k < n; ++k) {
-    const Index i = idx[k] * stride + offset;
+    const Index i = kUnitStride ? idx[k] : idx[k] * stride + offset;
     const Real value = c * val[k];
     const Real delta = value * inverse_scale;
     const std::int32_t pos = slot[i];
-    const StoredChange change = pos >= 0 ? arrays.add(static_cast<std::size_t>(pos), i, delta, flusher, caught_up)
-                                         : add_unstored(i, pos, value, delta);  // absent or staged
-    visit(i, val[k], change);
+    const StoredChange change = pos >= 0 ? arrays.add(static_cast<std::size_t>(pos), i, delta, pass, caught_up)
+                                         : add_unstored_as<kReplacing>(i, pos, value, delta);  // absent or staged
+    pass(i, val[k], change);
   }
   if (caught_up) uniform_marks_ = false;
-  return visit;
+  return pass;
 }
 
 template <class L>

@@ -109,7 +109,7 @@ class TracedWeights {
     void rescaled(Real factor) noexcept;
     void cleared() noexcept;
   };
-  // The part of Listener that LazyTrace::flush_all and add_each use, with the pointers and step sizes
+  // The part of Listener that LazyTrace::flush_all uses, with the pointers and step sizes
   // copied in, so that its loop keeps them in registers.
   struct WeightsOnly {
     Real* theta;
@@ -129,17 +129,25 @@ class TracedWeights {
     void flush(Index i, double pending) noexcept { theta[i] += static_cast<Real>(alpha_theta * pending); }
     void dropped(Index, Real) noexcept {}
   };
-  // The sums of add_scaled_and_dot's pass (visitors of LazyTrace::add_each, kept by value).
+  // add_scaled_and_dot's pass (LazyTrace::add_each, kept by value): the flushes and the sums,
+  // with each pointer and step size held once.
   struct ThetaSum {
-    const Real* theta;
+    Real* theta;
+    double alpha_theta;
     Real theta_phi = 0;  // θᵀφ
+    void flush(Index i, double pending) noexcept { theta[i] += static_cast<Real>(alpha_theta * pending); }
     void operator()(Index i, Real x, StoredChange) noexcept { theta_phi += x * theta[i]; }
   };
   struct CorrectedSums {
-    const Real* theta;
-    const Real* w;
+    Real* theta;
+    Real* w;
+    double alpha_theta, alpha_w;
     Real theta_phi = 0, w_phi = 0;       // θᵀφ, wᵀφ
     double e_dot_w = 0, squares = 0;     // changes of E and Q
+    void flush(Index i, double pending) noexcept {
+      theta[i] += static_cast<Real>(alpha_theta * pending);
+      w[i] += static_cast<Real>(alpha_w * pending);
+    }
     void operator()(Index i, Real x, StoredChange change) noexcept {
       theta_phi += x * theta[i];
       const Real wi = w[i];
@@ -261,18 +269,16 @@ inline void TracedWeights::flush_rows(const SparseVector& phi, Index actions) co
 
 inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index stride, Index offset, Real c,
                                               Real* w_dot) {
-  // add_each() only flushes: a listener with the pointers and step sizes copied in keeps them
-  // in registers through its loop.
-  WeightsOnly l{theta_.data(), with_correction_ ? w_.data() : nullptr, alpha_theta_, alpha_w_};
   if (with_correction_) {
-    const CorrectedSums sums = e_.add_each(phi, stride, offset, c, l, CorrectedSums{theta_.data(), w_.data()});
+    const CorrectedSums sums =
+        e_.add_each(phi, stride, offset, c, CorrectedSums{theta_.data(), w_.data(), alpha_theta_, alpha_w_});
     e_dot_w_ += sums.e_dot_w;
     stored_squares_ += sums.squares;
     if (w_dot) *w_dot = sums.w_phi;
     return sums.theta_phi;
   }
   if (w_dot) *w_dot = 0;
-  return e_.add_each(phi, stride, offset, c, l, ThetaSum{theta_.data()}).theta_phi;
+  return e_.add_each(phi, stride, offset, c, ThetaSum{theta_.data(), alpha_theta_}).theta_phi;
 }
 
 inline Real TracedWeights::dot(const SparseVector& phi, Index stride, Index offset) const {
