@@ -5,7 +5,11 @@
 //    (stored values are renormalised when scale leaves [2^-R, 2^R], which also bounds the
 //    cancellation in S − mark below to ~2^R ulps of S (a double): R = 24 in the float build, an
 //    error of ~2^-29 relative, below float's 2^-24, and a renormalisation only every ~37 steps at
-//    γλ = 0.64; R = 12 in the double build, ~1e-12 relative);
+//    γλ = 0.64; R = 12 in the double build, ~1e-12 relative). A renormalisation multiplies the
+//    stored values by a power of two 2^p and S − mark by 2^-p (S restarts at 0), which keeps
+//    every value and every pending update to the bit, so it flushes nothing; only entries
+//    outside the normal range of the bins (exactly 0, subnormal, NaN) make it flush everything
+//    and rescale by the whole scale instead;
 //  - the weight update θ += a·e is O(1) too: accumulate(a) adds a·scale to a running sum S,
 //    and each entry remembers S when its weights were last brought up to date (its mark), so
 //    θ_i lags the truth by α·stored_i·(S − mark_i) (its "pending" update). A listener (the
@@ -266,6 +270,13 @@ class LazyTrace {
   void clear_storage() noexcept;                   // empties everything (pending updates already flushed)
   void restart_scale_and_sum() noexcept;           // scale = 1, S = 0 (no entries stored)
   void renormalise_storage() noexcept;             // stored *= scale, scale = 1, marks = S = 0
+  // Renormalises without flushing: stored *= 2^p, scale *= 2^-p for p = the exponent of scale
+  // less one, marks -= S then *= 2^-p, S = 0, the histogram shifted by p octaves. Every
+  // product is exact, so each entry's pending update stored·(S − mark) keeps its value to the
+  // bit and no weight is touched. Returns 2^p, or 0 (nothing changed) when some value would
+  // leave the normal range of the bins (zero, subnormal, NaN or infinite entries, or a shift
+  // too large): then the caller flushes and renormalises by scale itself.
+  Real shift_storage() noexcept;
   void select_dead();                              // doomed_ = untouched entries below the threshold
   void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
   void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
@@ -549,10 +560,14 @@ void LazyTrace::decay(Real factor, L& listener) {
   }
   scale_ *= factor;
   if (scale_ < kLowestScale || scale_ > 1 / kLowestScale) {
-    const Real by = scale_;
-    reset_accumulator(listener);
-    renormalise_storage();
-    listener.rescaled(by);
+    if (const Real by = shift_storage(); by != 0) {  // the usual case: exact, no flush
+      listener.rescaled(by);
+    } else {
+      const Real all = scale_;
+      reset_accumulator(listener);
+      renormalise_storage();
+      listener.rescaled(all);
+    }
   } else if (++steps_since_reset_ > kResetEvery) {
     reset_accumulator(listener);
   }

@@ -11,6 +11,7 @@
 #include "core/rng.h"
 #include "core/sparse_trace.h"
 #include "lazy_trace_bursts.h"
+#include "lazy_trace_renormalisation.h"
 
 namespace horde {
 namespace {
@@ -448,6 +449,27 @@ TEST(LazyTrace, RenormalisesALongDecayWithoutLosingValues) {
   }
   EXPECT_NEAR(e.value_at(1) / expected, 1.0, 1e-12);
   EXPECT_NEAR(e.value_at(2), 2.0, 1e-12);  // 1 + 0.5 + 0.25 + ...
+}
+
+// Renormalising shifts the stored values, the marks and S by powers of two instead of
+// flushing: the untouched entry 1 is flushed once, at the end, yet receives every update.
+TEST(LazyTrace, RenormalisesWithoutFlushingAndKeepsEveryPendingUpdate) {
+  const test::RenormalisationRun run = test::renormalise_with_pending_updates(false);
+  EXPECT_GE(run.renormalisations, 5);  // 0.6^100 = 2^-73.7: one each time the scale falls 13 octaves
+  EXPECT_EQ(run.early_flushes_of_1, 0u);
+  EXPECT_NEAR(run.applied[1], run.expected[1], 1e-12 * run.expected[1]);
+  EXPECT_NEAR(run.applied[2], run.expected[2], 1e-12 * run.expected[2]);
+}
+
+// An entry whose value is exactly 0 sits in a bin that does not move with a power-of-two
+// factor: renormalisation then flushes everything and rescales by the whole scale, as before.
+TEST(LazyTrace, RenormalisesAZeroEntryByFlushingFirst) {
+  const test::RenormalisationRun run = test::renormalise_with_pending_updates(true);
+  EXPECT_GE(run.renormalisations, 5);
+  EXPECT_EQ(run.early_flushes_of_1, static_cast<std::size_t>(run.renormalisations));
+  EXPECT_NEAR(run.applied[1], run.expected[1], 1e-12 * run.expected[1]);
+  EXPECT_NEAR(run.applied[2], run.expected[2], 1e-12 * run.expected[2]);
+  EXPECT_EQ(run.applied[3], 0.0);
 }
 
 }  // namespace
