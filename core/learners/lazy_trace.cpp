@@ -96,23 +96,16 @@ void LazyTrace::renormalise_storage() noexcept {
 }
 
 Real LazyTrace::shift_storage() noexcept {
-  // The lowest and highest non-empty bins (the trace is not empty: decay() checked).
-  int low_group = 0, high_group = kGroups - 1;
-  while (low_group < kGroups && groups_[static_cast<std::size_t>(low_group)] == 0) ++low_group;
-  if (low_group == kGroups) return 0;
-  while (groups_[static_cast<std::size_t>(high_group)] == 0) --high_group;
-  int low = low_group << kGroupBits, high = (high_group << kGroupBits) + (1 << kGroupBits) - 1;
-  while (bins_[static_cast<std::size_t>(low)] == 0) ++low;
-  while (bins_[static_cast<std::size_t>(high)] == 0) --high;
   if (!(scale_ > 0) || !std::isfinite(scale_)) return 0;
-  // A bin is 4 bits of mantissa under the exponent: times 2^p, a normal value moves p·16 bins.
-  // Bins [16, 4080) are the normal finite values (doubles: those of float range), where that
-  // holds exactly; zero, subnormals, NaN and the clamped ends do not move so, hence the bounds.
-  constexpr int kPerOctave = 16, kFirstNormal = 16, kFirstNonFinite = 255 * 16;
   const int p = std::ilogb(scale_);  // scale = m·2^p, 1 <= m < 2
-  if (p < -126 || p > 127) return 0;
-  const int moved_low = low + p * kPerOctave, moved_high = high + p * kPerOctave;
-  if (low < kFirstNormal || high >= kFirstNonFinite || moved_low < kFirstNormal || moved_high >= kFirstNonFinite) return 0;
+  // A bin is 4 bits of mantissa under the exponent: times 2^p, a value moves by p·16 bins, as
+  // long as it stays in the bins of normal finite values [16, 4080) (doubles: those of float
+  // range); zero, subnormals, NaN and the clamped ends do not, so they must not be present.
+  constexpr int kBinsPerOctave = 16, kFirstNormal = 16, kFirstNonFinite = 255 * 16;
+  const int low = lowest_bin_reaching(1), high = lowest_bin_reaching(index_.size());  // lowest, highest in use
+  const int by = p * kBinsPerOctave;
+  if (p < -126 || p > 127 || std::min(low, low + by) < kFirstNormal || std::max(high, high + by) >= kFirstNonFinite)
+    return 0;
   // stored *= 2^p and scale *= 2^-p keep every e_i = scale·stored; (S − mark) *= 2^-p keeps
   // every pending stored·(S − mark). All exact: powers of two, results in the normal range.
   const Real up = std::ldexp(Real(1), p);
@@ -128,18 +121,20 @@ Real LazyTrace::shift_storage() noexcept {
   if (uniform_marks_) uniform_mark_ = (uniform_mark_ - sum) * down;
   accumulated_ = 0;
   steps_since_reset_ = 0;
-  // The histogram moves by p octaves; the group sums are recounted.
-  const std::size_t width = static_cast<std::size_t>(high - low + 1);
+  shift_histogram(low, high, by);
+  return up;
+}
+
+void LazyTrace::shift_histogram(int low, int high, int by) noexcept {
   std::uint32_t* bins = bins_.data();
-  std::memmove(bins + moved_low, bins + low, width * sizeof(std::uint32_t));
-  if (moved_low > low) std::fill(bins + low, bins + std::min(moved_low, high + 1), 0u);
-  else if (moved_low < low) std::fill(bins + std::max(moved_high + 1, low), bins + high + 1, 0u);
+  std::memmove(bins + low + by, bins + low, static_cast<std::size_t>(high - low + 1) * sizeof(std::uint32_t));
+  if (by > 0) std::fill(bins + low, bins + std::min(low + by, high + 1), 0u);  // what the move left behind
+  if (by < 0) std::fill(bins + std::max(high + by + 1, low), bins + high + 1, 0u);
   for (int g = 0; g < kGroups; ++g) {
     std::uint32_t total = 0;
-    for (int b = 0; b < (1 << kGroupBits); ++b) total += bins[(g << kGroupBits) + b];
+    for (int b = g << kGroupBits; b < (g + 1) << kGroupBits; ++b) total += bins[b];
     groups_[static_cast<std::size_t>(g)] = total;
   }
-  return up;
 }
 
 void LazyTrace::grow_staging(std::size_t room) {

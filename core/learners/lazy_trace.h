@@ -277,6 +277,7 @@ class LazyTrace {
   // leave the normal range of the bins (zero, subnormal, NaN or infinite entries, or a shift
   // too large): then the caller flushes and renormalises by scale itself.
   Real shift_storage() noexcept;
+  void shift_histogram(int low, int high, int by) noexcept;  // bins [low, high] (all in use) move by `by`; groups recounted
   void select_dead();                              // doomed_ = untouched entries below the threshold
   void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
   void scan_stored(int cut);                       // doomed_ += stored entries below bin cut; candidates_ += those in it
