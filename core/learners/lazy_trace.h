@@ -14,8 +14,8 @@
 //    and each entry remembers S when its weights were last brought up to date (its mark), so
 //    θ_i lags the truth by α·stored_i·(S − mark_i) (its "pending" update). A listener (the
 //    learner) is told to apply an entry's pending update just before its stored value changes,
-//    before it leaves, and before a renormalisation, so nothing is ever lost; reads of θ_i
-//    either flush first or add the pending part on the fly;
+//    before it leaves, and before a renormalisation that cannot keep it exactly (see above), so
+//    nothing is ever lost; reads of θ_i either flush first or add the pending part on the fly;
 //  - entries new in a step are staged, not inserted, until settle() knows the cut: one that
 //    would be evicted at once costs only its staging (and add_gradient_rows, an actor's adds,
 //    does not even stage most of Off-PAC's 12·289 gradient entries); a histogram of log-magnitudes, updated where entries change, locates the
