@@ -271,7 +271,7 @@ class LazyTrace {
   void restart_scale_and_sum() noexcept;           // scale = 1, S = 0 (no entries stored)
   void renormalise_storage() noexcept;             // stored *= scale, scale = 1, marks = S = 0
   // Renormalises without flushing: stored *= 2^p, scale *= 2^-p for p = the exponent of scale
-  // less one, marks -= S then *= 2^-p, S = 0, the histogram shifted by p octaves. Every
+  // (scale = m·2^p, 1 <= m < 2), marks -= S then *= 2^-p, S = 0, the histogram shifted by p octaves. Every
   // product is exact, so each entry's pending update stored·(S − mark) keeps its value to the
   // bit and no weight is touched. Returns 2^p, or 0 (nothing changed) when some value would
   // leave the normal range of the bins (zero, subnormal, NaN or infinite entries, or a shift

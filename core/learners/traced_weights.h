@@ -131,11 +131,8 @@ class TracedWeights {
   };
   // add_scaled_and_dot's pass (LazyTrace::add_each, kept by value): the flushes and the sums,
   // with each pointer and step size held once.
-  struct ThetaSum {
-    Real* theta;
-    double alpha_theta;
+  struct ThetaSum : UncorrectedListener {  // its flush of θ alone
     Real theta_phi = 0;  // θᵀφ
-    void flush(Index i, double pending) noexcept { theta[i] += static_cast<Real>(alpha_theta * pending); }
     void operator()(Index i, Real x, StoredChange) noexcept { theta_phi += x * theta[i]; }
   };
   struct CorrectedSums {
@@ -278,7 +275,7 @@ inline Real TracedWeights::add_scaled_and_dot(const SparseVector& phi, Index str
     return sums.theta_phi;
   }
   if (w_dot) *w_dot = 0;
-  return e_.add_each(phi, stride, offset, c, ThetaSum{theta_.data(), alpha_theta_}).theta_phi;
+  return e_.add_each(phi, stride, offset, c, ThetaSum{{theta_.data(), alpha_theta_}}).theta_phi;
 }
 
 inline Real TracedWeights::dot(const SparseVector& phi, Index stride, Index offset) const {
