@@ -94,11 +94,14 @@ void BM_TDLambda(benchmark::State& state) {
   report_trace(state, learner.trace());
 }
 
-void BM_GTDLambda(benchmark::State& state) {
+// GTD(λ) on `memory` weights: the paper's 10^6+1, or few enough that θ, w and the trace's
+// slot table stay in L2 (BM_GTDLambdaInCache), which separates the cost of the instructions
+// from that of the cache misses.
+void gtd_lambda(benchmark::State& state, Index memory) {
   const auto active = static_cast<std::size_t>(state.range(0));
-  const auto phis = random_walk_features(active, kMemory, 1);
+  const auto phis = random_walk_features(active, memory, 1);
   GTDLambdaParams p;
-  p.memory = kMemory;
+  p.memory = memory;
   p.alpha_v = 0.01f / static_cast<Real>(active);
   p.alpha_w = 0.0001f * p.alpha_v;
   p.trace = paper_trace();
@@ -112,6 +115,9 @@ void BM_GTDLambda(benchmark::State& state) {
   }
   report_trace(state, learner.trace());
 }
+
+void BM_GTDLambda(benchmark::State& state) { gtd_lambda(state, kMemory); }
+void BM_GTDLambdaInCache(benchmark::State& state) { gtd_lambda(state, 20001); }  // 3 × 80 KB
 
 void BM_EmphaticTD(benchmark::State& state) {
   const auto active = static_cast<std::size_t>(state.range(0));
@@ -388,6 +394,7 @@ void BM_EagerTracePassAlone(benchmark::State& state) {
 
 BENCHMARK(BM_TDLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_GTDLambda)->Arg(289)->Arg(609);
+BENCHMARK(BM_GTDLambdaInCache)->Arg(289)->Arg(609);
 BENCHMARK(BM_EmphaticTD)->Arg(289)->Arg(609);
 BENCHMARK(BM_GQLambda)->Arg(289)->Arg(609);
 BENCHMARK(BM_GreedyGQ)->Arg(289)->Arg(609);

@@ -8,4 +8,6 @@ if(NOT HORDE_CORE_ONLY)
       add_subdirectory(${dir})
     endif()
   endforeach()
+  # scripts/bench_targets.awk on fixed benchmark output: its table, exit statuses and messages.
+  add_test(NAME scripts.bench_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_targets_test.sh)
 endif()
