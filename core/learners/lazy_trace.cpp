@@ -8,34 +8,12 @@
 #include <type_traits>
 
 #include "core/check.h"
-
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
+#include "core/learners/magnitude_scan.h"
 
 namespace horde {
 namespace {
 
-constexpr std::size_t kChunk = 16;        // scans test a chunk at once and look closer only on a hit
 constexpr std::size_t kRefineAbove = 256; // a cut bin with more candidates gets a second histogram
-
-// Bit j set when |x[j]| < edge, for j < kChunk: packed compares where SSE2 is available
-// (every x86-64), a plain loop otherwise.
-std::uint32_t below_mask(const Real* x, Real edge) noexcept {
-#if defined(__SSE2__) && !defined(HORDE_REAL_DOUBLE)
-  const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
-  const __m128 limit = _mm_set1_ps(edge);
-  std::uint32_t mask = 0;
-  for (std::size_t q = 0; q < kChunk; q += 4)
-    mask |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(_mm_and_ps(_mm_loadu_ps(x + q), magnitude), limit)))
-            << q;
-  return mask;
-#else
-  std::uint32_t mask = 0;
-  for (std::size_t j = 0; j < kChunk; ++j) mask |= static_cast<std::uint32_t>(std::abs(x[j]) < edge) << j;
-  return mask;
-#endif
-}
 
 }  // namespace
 
@@ -256,9 +234,9 @@ void LazyTrace::select_evictions() {
 }
 
 void LazyTrace::scan_stored(int cut) {
-  // Stored entries in bins below `cut` are doomed, those in `cut` are candidates. A packed
-  // compare of |stored| with the lower edge of bin cut + 1 finds them (exact: bins are
-  // monotone in |stored|) and only those few are classified.
+  // Stored entries in bins below `cut` are doomed, those in `cut` are candidates. Packed
+  // compares of |stored| with the lower edges of bins cut and cut + 1 find them (exact: bins
+  // are monotone in |stored|), and only those few are looked at.
   const std::size_t n = index_.size();
   const Real* s = stored_.data();
 #ifdef HORDE_REAL_DOUBLE
@@ -266,24 +244,27 @@ void LazyTrace::scan_stored(int cut) {
 #else
   const bool exact = cut + 1 <= (0x7f800000 >> 19);  // up to the infinity bin
 #endif
-  const Real edge = exact ? lower_edge(cut + 1) : Real(0);
-  auto classify = [&](std::size_t k) {
-    if (exact && !(std::abs(s[k]) < edge)) return;
-    const int b = bin_of(s[k]);
-    if (b < cut) {
-      doomed_.push_back(static_cast<std::uint32_t>(k));
-    } else if (b == cut) {
-      candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+  if (!exact) {  // the top bin: by bin_of itself
+    for (std::size_t k = 0; k < n; ++k) {
+      const int b = bin_of(s[k]);
+      if (b < cut) {
+        doomed_.push_back(static_cast<std::uint32_t>(k));
+      } else if (b == cut) {
+        candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+      }
     }
-  };
-  std::size_t k0 = 0;
-  if (exact) {
-    for (; k0 + kChunk <= n; k0 += kChunk) {
-      for (std::uint32_t mask = below_mask(s + k0, edge); mask != 0; mask &= mask - 1)
-        classify(k0 + static_cast<std::size_t>(std::countr_zero(mask)));
-    }
+    return;
   }
-  for (; k0 < n; ++k0) classify(k0);
+  if (scan_positions_.size() < 2 * n + 32) scan_positions_.resize(2 * n + 32);  // rare: a larger trace than before
+  std::uint32_t* below = scan_positions_.data();
+  std::uint32_t* between = below + n + 16;
+  const MagnitudeScan found =
+      magnitude_positions(s, n, cut > 0 ? lower_edge(cut) : Real(0), lower_edge(cut + 1), below, between);
+  doomed_.insert(doomed_.end(), below, below + found.below);
+  for (std::size_t c = 0; c < found.between; ++c) {
+    const std::size_t k = between[c];
+    candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+  }
 }
 
 Real LazyTrace::lower_edge(int bin) noexcept {

@@ -312,6 +312,7 @@ class LazyTrace {
   std::vector<Candidate> candidates_;   // reused; no allocation per step
   std::vector<std::uint32_t> doomed_;   // positions to remove, ascending (reused)
   std::vector<std::uint32_t> merged_;   // scratch for merging doomed_ lists
+  std::vector<std::uint32_t> scan_positions_;  // scan_stored's scratch: positions found by its packed compares
   // Entries counted per distinct magnitude, in a small open-addressing table hashed on the
   // bits: the cut bin's candidates (split_by_magnitude) and add_gradient_rows' fresh entries
   // (an actor's rows share a few dozen values x·g_b) have few distinct magnitudes.
