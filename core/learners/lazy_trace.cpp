@@ -34,6 +34,7 @@ LazyTrace::LazyTrace(std::size_t memory, const TraceParams& params) : params_(pa
   candidates_.reserve(room);
   doomed_.reserve(room);
   merged_.reserve(room);
+  scan_positions_.resize(2 * room + 32);  // scan_stored's two lists with their vector slack
   bins_.assign(kBins, 0);
   groups_.assign(kGroups, 0);
   sub_bins_.assign(kSubBins, 0);
