@@ -28,6 +28,11 @@ done
 
 targets=bench/targets.csv
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then scripts/setup.sh "$build_dir"; fi
+if grep -qE '^(HORDE_BUILD_BENCH:BOOL=OFF|HORDE_CORE_ONLY:BOOL=ON)$' "$build_dir/CMakeCache.txt"; then
+  echo "bench_targets: $build_dir is configured without the benchmarks (HORDE_BUILD_BENCH=OFF or HORDE_CORE_ONLY=ON);" \
+       "pass another build folder, or reconfigure it with -DHORDE_BUILD_BENCH=ON -DHORDE_CORE_ONLY=OFF" >&2
+  exit 1
+fi
 programs=$(awk -F, '!/^[ \t]*(#|$)/ { print $1 }' "$targets" | sort -u)
 # shellcheck disable=SC2086  # program names are single words
 cmake --build "$build_dir" --target $programs
