@@ -87,15 +87,6 @@ MagnitudeScan magnitude_positions_portable(const Real* s, std::size_t n, Real lo
 }
 #endif
 
-bool cpu_has_avx512() noexcept {
-#if defined(__x86_64__) && !defined(HORDE_REAL_DOUBLE)
-  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
-  return has;
-#else
-  return false;
-#endif
-}
-
 MagnitudeScan magnitude_positions(const Real* s, std::size_t n, Real low, Real high, std::uint32_t* below,
                                   std::uint32_t* between) noexcept {
 #if defined(__x86_64__) && !defined(HORDE_REAL_DOUBLE)

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/cpu_features.h"
 #include "core/real.h"
 
 namespace horde {
@@ -21,15 +22,14 @@ struct MagnitudeScan {  // how many positions magnitude_positions found
 // between, each ascending. NaN is in neither. Each output needs room for n + 16 positions
 // (vector stores write whole chunks). Uses the fastest version this CPU runs.
 MagnitudeScan magnitude_positions(const Real* s, std::size_t n, Real low, Real high, std::uint32_t* below,
-                                     std::uint32_t* between) noexcept;
+                                  std::uint32_t* between) noexcept;
 
 // The versions themselves, for tests that compare them.
 MagnitudeScan magnitude_positions_portable(const Real* s, std::size_t n, Real low, Real high, std::uint32_t* below,
-                                              std::uint32_t* between) noexcept;  // SSE2 where it exists, else scalar
-bool cpu_has_avx512() noexcept;  // whether magnitude_positions_avx512 may be called on this CPU
+                                           std::uint32_t* between) noexcept;  // SSE2 where it exists, else scalar
 #if defined(__x86_64__) && !defined(HORDE_REAL_DOUBLE)
 MagnitudeScan magnitude_positions_avx512(const float* s, std::size_t n, float low, float high, std::uint32_t* below,
-                                            std::uint32_t* between) noexcept;  // needs AVX-512F and POPCNT
+                                         std::uint32_t* between) noexcept;  // only where cpu_has_avx512()
 #endif
 
 }  // namespace horde
