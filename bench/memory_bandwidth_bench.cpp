@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/horde/thread_pool.h"
+#include "core/rng.h"
 
 namespace horde {
 namespace {
@@ -90,6 +91,33 @@ void BM_Update(benchmark::State& state) {
 void sizes(benchmark::internal::Benchmark* b) {
   b->ArgsProduct({{512 << 10, 8 << 10, 256}, {1, 2}})->Unit(benchmark::kMicrosecond)->UseRealTime()->MinTime(1);
 }
+// The cold cache lines of a per-demon GTD(λ) step at the paper's sizes, alone: a read-modify-
+// write of θ_i, w_i and the trace's slot_i for `touches` random indices i (about 58 features
+// new in φ' and 58 evicted entries a step: 116) in three arrays of 10^6 + 1 entries, with
+// nothing else to do, so the CPU overlaps as many misses as it can: a floor for any design
+// that keeps θ, w and the slots apart. docs/PERFORMANCE.md compares the learners with it.
+void BM_RandomLineTouches(benchmark::State& state) {
+  const auto touches = static_cast<std::size_t>(state.range(0));
+  constexpr std::size_t kWeights = 1000001, kStream = std::size_t{1} << 20;
+  std::vector<float> theta(kWeights, 0.0f), w(kWeights, 0.0f);
+  std::vector<std::int32_t> slot(kWeights, -1);
+  std::vector<std::uint32_t> index(kStream);
+  Rng rng(3);
+  for (std::uint32_t& i : index) i = static_cast<std::uint32_t>(rng.below(kWeights));
+  std::size_t next = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < touches; ++k) {
+      const std::uint32_t i = index[next++ & (kStream - 1)];
+      theta[i] += 1e-3f;
+      w[i] += 1e-3f;
+      slot[i] ^= 1;
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["lines/step"] = static_cast<double>(3 * touches);
+}
+BENCHMARK(BM_RandomLineTouches)->Arg(116)->Arg(58);
+
 BENCHMARK(BM_Copy)->Apply(sizes);
 BENCHMARK(BM_Triad)->Apply(sizes);
 BENCHMARK(BM_Update)->Apply(sizes);
