@@ -245,13 +245,16 @@ void LazyTrace::scan_stored(int cut) {
 #else
   const bool exact = cut + 1 <= (0x7f800000 >> 19);  // up to the infinity bin
 #endif
-  if (!exact) {  // the top bin: by bin_of itself
+  auto candidate = [&](std::size_t k) {
+    candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+  };
+  if (!exact) {  // the top bin (where NaN shares bins with ∞): by bin_of itself
     for (std::size_t k = 0; k < n; ++k) {
       const int b = bin_of(s[k]);
       if (b < cut) {
         doomed_.push_back(static_cast<std::uint32_t>(k));
       } else if (b == cut) {
-        candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
+        candidate(k);
       }
     }
     return;
@@ -262,10 +265,7 @@ void LazyTrace::scan_stored(int cut) {
   const MagnitudeScan found =
       magnitude_positions(s, n, cut > 0 ? lower_edge(cut) : Real(0), lower_edge(cut + 1), below, between);
   doomed_.insert(doomed_.end(), below, below + found.below);
-  for (std::size_t c = 0; c < found.between; ++c) {
-    const std::size_t k = between[c];
-    candidates_.push_back({std::abs(s[k]), index_[k], static_cast<std::int32_t>(k)});
-  }
+  for (std::size_t c = 0; c < found.between; ++c) candidate(between[c]);
 }
 
 Real LazyTrace::lower_edge(int bin) noexcept {

@@ -28,26 +28,29 @@ std::uint32_t below_mask(const Real* x, Real edge) noexcept {
 #endif
 }
 
+// Entry k into below or between (or neither), as magnitude_positions defines them.
+inline void classify(const Real* s, std::size_t k, Real low, Real high, std::uint32_t* below, std::uint32_t* between,
+                     MagnitudeScan& found) noexcept {
+  const Real m = std::abs(s[k]);
+  if (m < low) {
+    below[found.below++] = static_cast<std::uint32_t>(k);
+  } else if (m < high) {
+    between[found.between++] = static_cast<std::uint32_t>(k);
+  }
+}
+
 }  // namespace
 
 MagnitudeScan magnitude_positions_portable(const Real* s, std::size_t n, Real low, Real high, std::uint32_t* below,
                                            std::uint32_t* between) noexcept {
   // A chunk is looked at closer only when one of its entries is below high: few are.
   MagnitudeScan found;
-  auto classify = [&](std::size_t k) {
-    const Real m = std::abs(s[k]);
-    if (m < low) {
-      below[found.below++] = static_cast<std::uint32_t>(k);
-    } else if (m < high) {
-      between[found.between++] = static_cast<std::uint32_t>(k);
-    }
-  };
   std::size_t k0 = 0;
   for (; k0 + kChunk <= n; k0 += kChunk) {
     for (std::uint32_t mask = below_mask(s + k0, high); mask != 0; mask &= mask - 1)
-      classify(k0 + static_cast<std::size_t>(__builtin_ctz(mask)));
+      classify(s, k0 + static_cast<std::size_t>(__builtin_ctz(mask)), low, high, below, between, found);
   }
-  for (; k0 < n; ++k0) classify(k0);
+  for (; k0 < n; ++k0) classify(s, k0, low, high, below, between, found);
   return found;
 }
 
@@ -75,14 +78,7 @@ MagnitudeScan magnitude_positions_portable(const Real* s, std::size_t n, Real lo
     found.between += static_cast<std::size_t>(__builtin_popcount(inside));
     positions = _mm512_add_epi32(positions, sixteen);
   }
-  for (; k < n; ++k) {
-    const float m = std::abs(s[k]);
-    if (m < low) {
-      below[found.below++] = static_cast<std::uint32_t>(k);
-    } else if (m < high) {
-      between[found.between++] = static_cast<std::uint32_t>(k);
-    }
-  }
+  for (; k < n; ++k) classify(s, k, low, high, below, between, found);
   return found;
 }
 #endif
