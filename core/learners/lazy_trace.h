@@ -40,6 +40,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -71,6 +72,11 @@ struct NoTraceListener {
 // = true`; the trace then need not call it (add_gradient_rows skips a loop over its losers).
 template <class L>
 constexpr bool kIgnoresDrops = requires { requires L::kIgnoresDrops; };
+
+// A listener may also offer `void prefetch_flush(Index i)`: settle() then calls it for every
+// entry the cap evicts before it flushes any, so that the cache misses of their weights overlap.
+template <class L>
+constexpr bool kPrefetchesFlushes = requires(L& l) { l.prefetch_flush(Index{}); };
 
 // The stored value of one entry before and after an add().
 struct StoredChange {
@@ -168,6 +174,26 @@ class LazyTrace {
     for (std::size_t k = 0; k < n; ++k) f(index_[k], scale_ * stored_[k]);
   }
 
+  // ---- held entries (core/learners/held_features.h: GTD(λ)'s entries of the current φ) ----
+  // A held entry stays in the packed arrays, so it counts for the cap, but its holder keeps its
+  // stored value and pending update: here its stored value reads kHeld (+∞), which sits in the
+  // top bin, is never dead and never below an eviction scan's edges. While entries are held,
+  // only decay() when decay_is_local(), add-free settle() when evicts_only_below() the holder's
+  // floor, accumulate() and the calls below may be used; every other reader needs them released.
+  static constexpr Real kHeld = std::numeric_limits<Real>::infinity();
+  Real holdable(Index i) const noexcept;     // i's stored value (0 when absent) if hold() may take it, else NaN (held, staged)
+  template <class L>
+  bool hold(Index i, L& listener);           // stored i: flushed, then held (true); absent i: held unborn (false), staged later by stage_held
+  void stage_held(Index i);                  // absent i joins this step's new entries as held (after decay, before settle)
+  void release(Index i, Real stored) noexcept;  // held i (stored or staged) takes this value, its weights up to date, touched now; unborn: absent again
+  bool decay_is_local(Real factor) const noexcept;  // decay(factor) will neither clear, restart, renormalise nor reset S
+  // settle() would evict only entries below floor's bin (or none), so none of the held entries
+  // whose true |stored| is at least floor. Counts stored entries only: staged non-held ones make it stricter.
+  bool evicts_only_below(Real floor) const noexcept;
+  double sum() const noexcept { return accumulated_; }            // S
+  Real dead_below() const noexcept { return dead_below_; }        // an untouched entry with |stored| below it is dead (add() restarts it)
+  Real inverse_scale() const noexcept { return inverse_scale_; }  // 1 / scale(): a value times it is in stored units
+
   std::size_t cap() const noexcept { return params_.cap; }
   Real threshold() const noexcept { return params_.threshold; }
   TraceKind kind() const noexcept { return params_.kind; }
@@ -177,6 +203,7 @@ class LazyTrace {
  private:
   static constexpr std::int32_t kAbsent = -1;        // slot_: not stored; <= -2: staged entry -2 - slot
   static constexpr std::int32_t kCounted = INT32_MIN; // slot_, inside add_gradient_rows: a row's first fresh slot, counted, not staged
+  static constexpr std::int32_t kUnborn = INT32_MIN + 1;  // slot_: held while absent (no staged entry reaches this number)
   static constexpr int kBinBits = 12;                // histogram of 4096 logarithmic bins
   static constexpr int kBins = 1 << kBinBits;
   static constexpr int kGroupBits = 6;               // bins are summed in groups of 64 for fast scans
@@ -577,6 +604,63 @@ void LazyTrace::decay(Real factor, L& listener) {
   dead_below_ = params_.threshold * inverse_scale_;
 }
 
+inline Real LazyTrace::holdable(Index i) const noexcept {
+  const std::int32_t pos = slot_[i];
+  if (pos == kAbsent) return 0;
+  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();  // staged in this step
+  const Real s = stored_[static_cast<std::size_t>(pos)];
+  return s == kHeld ? std::numeric_limits<Real>::quiet_NaN() : s;
+}
+
+template <class L>
+bool LazyTrace::hold(Index i, L& listener) {
+  const std::int32_t pos = slot_[i];
+  if (pos < 0) {  // absent (holdable): marked, so that holdable() refuses it until it is released
+    slot_[i] = kUnborn;
+    return false;
+  }
+  const std::size_t k = static_cast<std::size_t>(pos);
+  if (!nothing_pending_) catch_up(k, i, listener);
+  count(bin_of(stored_[k]), -1);
+  count(bin_of(kHeld), +1);
+  stored_[k] = kHeld;
+  return true;
+}
+
+inline void LazyTrace::stage_held(Index i) { stage(i, slot_[i], kHeld); }
+
+inline void LazyTrace::release(Index i, Real stored) noexcept {
+  const std::int32_t pos = slot_[i];
+  if (pos == kUnborn) {  // held while absent, never staged: its value is 0
+    slot_[i] = kAbsent;
+    return;
+  }
+  if (pos < 0) {  // staged in this step: settle() bins it
+    staged_value_[static_cast<std::size_t>(-2 - pos)] = stored;
+    return;
+  }
+  const std::size_t k = static_cast<std::size_t>(pos);
+  count(bin_of(kHeld), -1);
+  count(bin_of(stored), +1);
+  stored_[k] = stored;
+  mark_[k] = accumulated_;
+  note_mark(accumulated_);
+  touched_[k] = step_;
+}
+
+inline bool LazyTrace::decay_is_local(Real factor) const noexcept {
+  if (factor == 0 || index_.empty() || steps_since_reset_ + 1 > kResetEvery) return false;
+  const Real scale = scale_ * factor;  // as decay() computes it
+  return !(scale < kLowestScale || scale > 1 / kLowestScale);
+}
+
+inline bool LazyTrace::evicts_only_below(Real floor) const noexcept {
+  const std::size_t total = index_.size() + staged_count_;
+  if (total <= params_.cap) return true;
+  const int bin = bin_of(floor);
+  return bin > 0 && count_up_to(bin - 1) >= total - params_.cap;
+}
+
 template <class L>
 [[gnu::always_inline]] inline StoredChange LazyTrace::add(Index i, Real value, L& listener) {
   const std::int32_t pos = slot_[i];
@@ -921,6 +1005,11 @@ void LazyTrace::settle(L& listener) {
   const bool over_cap = index_.size() + staged_count_ > params_.cap;
   if (over_cap) {
     select_evictions();
+    // The evicted entries left φ long ago: their slots (and weights) are cache misses, started together.
+    for (const std::uint32_t k : doomed_) {
+      prefetch(index_[k]);
+      if constexpr (kPrefetchesFlushes<L>) listener.prefetch_flush(index_[k]);
+    }
     // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
     // and an append per pair. Every place is taken: before settle() at most cap entries are
     // stored, so the survivors (cap − stored + evicted) are at least as many as the evicted.

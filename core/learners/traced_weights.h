@@ -90,6 +90,7 @@ class TracedWeights {
   void settle();                                 // threshold and cap
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
+  bool refresh_due() const noexcept { return (steps_ + 1) % kRefreshEvery == 0; }  // the next update() flushes all
   void add_theta(Index i, Real amount) noexcept { theta_[i] += amount; }  // θ_i += amount
 
   std::span<const Real> theta_span() const;      // θ, all pending updates applied (O(|e|) once)
@@ -99,12 +100,18 @@ class TracedWeights {
   std::size_t memory() const noexcept { return theta_.size(); }
 
  private:
+  friend class HeldFeatures;  // keeps the entries of φ out of the per-step bookkeeping (GTD(λ))
+
   static constexpr std::uint64_t kRefreshEvery = 1024;  // steps between exact recomputations of E, Q
 
   // Receives the deferred updates of e_ (see NoTraceListener).
   struct Listener {
     TracedWeights* owner;
     void flush(Index i, double pending) noexcept;
+    void prefetch_flush(Index i) const noexcept {  // θ_i and w_i, soon flushed
+      prefetch_for_read(owner->theta_.data() + i);
+      if (owner->with_correction_) prefetch_for_read(owner->w_.data() + i);
+    }
     void dropped(Index i, Real stored) noexcept;
     void rescaled(Real factor) noexcept;
     void cleared() noexcept;

@@ -5,7 +5,9 @@
 // the real learners are all exercised. Agreement to 1e-9 (relative) throughout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/learners/emphatic_td.h"
@@ -17,6 +19,7 @@
 #include "core/policies/argmax.h"
 #include "core/rng.h"
 #include "core/sparse_trace.h"
+#include "tests/core/reference_gtd.h"
 
 namespace horde {
 namespace {
@@ -25,6 +28,14 @@ constexpr Index kStates = 40;  // state-feature memory
 constexpr Index kActions = 3;
 constexpr int kSteps = 6000;   // > the 4096 steps after which the deferred sums restart
 
+using test::add;
+using test::close;
+using test::Dense;
+using test::dot;
+using test::ReferenceGTD;
+using test::trace_add;
+using test::trace_dot;
+
 TraceParams small_trace() {
   TraceParams p;
   p.cap = 25;
@@ -32,24 +43,6 @@ TraceParams small_trace() {
   return p;
 }
 
-using Dense = std::vector<double>;
-
-double dot(const Dense& w, const SparseVector& phi, Index stride = 1, Index offset = 0) {
-  double s = 0;
-  for (std::size_t k = 0; k < phi.size(); ++k) s += w[phi.index(k) * stride + offset] * phi.value(k);
-  return s;
-}
-void add(Dense& w, const SparseVector& phi, double c, Index stride = 1, Index offset = 0) {
-  for (std::size_t k = 0; k < phi.size(); ++k) w[phi.index(k) * stride + offset] += c * phi.value(k);
-}
-double trace_dot(const SparseTrace& e, const Dense& w) {
-  double s = 0;
-  for (std::size_t k = 0; k < e.size(); ++k) s += e.values()[k] * w[e.indices()[k]];
-  return s;
-}
-void trace_add(const SparseTrace& e, Dense& w, double c) {
-  for (std::size_t k = 0; k < e.size(); ++k) w[e.indices()[k]] += c * e.values()[k];
-}
 SparseVector state_action(const SparseVector& phi, Index a) {
   SparseVector out(phi.size());
   for (std::size_t k = 0; k < phi.size(); ++k) out.push(phi.index(k) * kActions + a, phi.value(k));
@@ -99,15 +92,6 @@ struct Stream {
   }
 };
 
-::testing::AssertionResult close(std::span<const Real> actual, const Dense& expected, int step) {
-  if (actual.size() != expected.size()) return ::testing::AssertionFailure() << "size";
-  for (std::size_t i = 0; i < expected.size(); ++i)
-    if (std::abs(actual[i] - expected[i]) > 1e-9 * (1 + std::abs(expected[i])))
-      return ::testing::AssertionFailure() << "step " << step << " weight " << i << ": " << actual[i]
-                                           << " != " << expected[i];
-  return ::testing::AssertionSuccess();
-}
-
 TEST(LearnersAgainstReference, TDLambda) {
   TDLambdaParams p{kStates, 0.05, small_trace()};
   TDLambda td(p);
@@ -136,34 +120,37 @@ TEST(LearnersAgainstReference, TDLambda) {
 TEST(LearnersAgainstReference, GTDLambda) {
   GTDLambdaParams p{kStates, 0.05, 0.02, small_trace()};
   GTDLambda gtd(p);
-  Dense v(kStates, 0), w(kStates, 0);
-  SparseTrace e(kStates, p.trace.cap, p.trace.threshold);
+  ReferenceGTD ref(p);
   Stream s(2);
   for (int step = 0; step < kSteps; ++step) {
     const Transition t = s.transition();
-    const double delta = t.reward + (1 - t.gamma_next) * t.z + t.gamma_next * dot(v, s.phi_next) - dot(v, s.phi);
-    const double w_phi = dot(w, s.phi);
-    e.scale_and_add(t.rho * t.gamma * t.lambda, s.phi, t.rho * t.interest);
-    const double ew = trace_dot(e, w);
-    trace_add(e, v, p.alpha_v * delta);
-    add(v, s.phi_next, -p.alpha_v * t.gamma_next * (1 - t.lambda_next) * ew);
-    trace_add(e, w, p.alpha_w * delta);
-    add(w, s.phi, -p.alpha_w * w_phi);
+    const double delta = ref.update(s.phi, s.phi_next, t);
     ASSERT_NEAR(gtd.update(s.phi, s.phi_next, t), delta, 1e-9 * (1 + std::abs(delta))) << step;
     if (step % 97 == 0) {
-      ASSERT_TRUE(close(gtd.weights(), v, step));
-      ASSERT_TRUE(close(gtd.correction_weights(), w, step));
+      ASSERT_TRUE(close(gtd.weights(), ref.v, step));
+      ASSERT_TRUE(close(gtd.correction_weights(), ref.w, step));
     }
     if (t.gamma_next == 0) {
       gtd.start_episode();
-      e.clear();
+      ref.e.clear();
     }
     s.next();
   }
-  ASSERT_TRUE(close(gtd.weights(), v, kSteps));
-  ASSERT_TRUE(close(gtd.correction_weights(), w, kSteps));
+  ASSERT_TRUE(close(gtd.weights(), ref.v, kSteps));
+  ASSERT_TRUE(close(gtd.correction_weights(), ref.w, kSteps));
   EXPECT_GT(gtd.trace().evictions(), 1000u);
 }
+
+class GTDLambdaHeld : public ::testing::TestWithParam<test::HeldCase> {};
+
+TEST_P(GTDLambdaHeld, MatchesReference) { test::expect_held_gtd_matches_reference(GetParam(), 1e-9); }
+
+INSTANTIATE_TEST_SUITE_P(Cases, GTDLambdaHeld,
+                         ::testing::Values(test::HeldCase{"CapAndThreshold", 25, 1e-3, true, false},
+                                           test::HeldCase{"CapBinary", 25, 0, false, false},
+                                           test::HeldCase{"NoCapThreshold", 1000, 1e-3, true, false},
+                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(LearnersAgainstReference, EmphaticTD) {
   EmphaticTDParams p{kStates, 0.01, small_trace()};

@@ -1,0 +1,250 @@
+#include "core/learners/held_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/learners/changed_positions.h"
+#include "core/learners/traced_weights.h"
+#include "core/prefetch.h"
+
+namespace horde {
+
+bool HeldFeatures::matches(const SparseVector& phi) const noexcept {
+  const std::size_t n = phi.size();
+  return n == size_ && n != 0 && std::memcmp(phi.indices(), index_.data(), n * sizeof(Index)) == 0 &&
+         std::memcmp(phi.values(), x_.data(), n * sizeof(Real)) == 0;
+}
+
+void HeldFeatures::reserve(std::size_t n) {
+  if (n <= index_.size()) return;
+  index_.resize(n);
+  x_.resize(n, Real(0));
+  entry_.resize(n);
+  changed_.resize(n + 16);  // changed_positions() stores whole chunks
+  entered_.reserve(n);
+}
+
+void HeldFeatures::restart() noexcept {
+  size_ = next_size_ = 0;
+  h_ = g_ = c_ = d_ = 0;
+  theta_p_ = w_p_ = xs_ = xx_ = 0;
+  x_min_ = 0;
+  floor_ = 0;
+  changed_count_ = 0;
+  entered_.clear();
+}
+
+bool HeldFeatures::hold(TracedWeights& tw, const SparseVector& phi) {
+  if (tw.e_.kind() != TraceKind::accumulating) return false;
+  prepare(tw, phi);
+  if (!next_is_holdable(tw, phi)) {
+    release_all(tw);
+    return false;
+  }
+  return move(tw, phi);
+}
+
+void HeldFeatures::release_all(TracedWeights& tw) {
+  for (std::size_t k = 0; k < size_; ++k)
+    if (x_[k] != 0) leave(tw, k);
+  restart();
+}
+
+void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
+  const std::size_t n = size_, m = next.size();
+  reserve(std::max(n, m));
+  const Index* idx = next.indices();
+  const Real* val = next.values();
+  const Index* held = index_.data();
+  const Real* x = x_.data();
+  std::uint32_t* changed = changed_.data();
+  const std::size_t common = std::min(n, m);
+  std::size_t count = changed_positions(held, x, idx, val, common, changed);
+  for (std::size_t k = common; k < std::max(n, m); ++k) changed[count++] = static_cast<std::uint32_t>(k);
+  changed_count_ = count;
+  next_size_ = m;
+  // What next_is_holdable(), theta_dot_next() and move() read: the v, w and trace slots of the
+  // entries that enter (cache misses, overlapped with the step's work) and of those that leave.
+  const Real* theta = tw.theta_.data();
+  const Real* w = tw.with_correction_ ? tw.w_.data() : nullptr;
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::uint32_t k = changed[c];
+    if (k < m) {
+      prefetch_for_read(theta + idx[k]);
+      tw.e_.prefetch(idx[k]);
+      if (w) prefetch_for_read(w + idx[k]);
+    }
+    if (k < n) {
+      prefetch_for_read(theta + held[k]);
+      tw.e_.prefetch(held[k]);
+      if (w) prefetch_for_read(w + held[k]);
+    }
+  }
+}
+
+bool HeldFeatures::next_is_holdable(const TracedWeights& tw, const SparseVector& next) const {
+  if (next.size() != next_size_) return false;
+  for (std::size_t c = 0; c < changed_count_; ++c) {
+    const std::uint32_t k = changed_[c];
+    if (k >= next_size_) continue;
+    const Real x = next.value(k);
+    if (!(x > 0) || !std::isfinite(x)) return false;
+    if (!(tw.e_.holdable(next.index(k)) >= 0)) return false;  // NaN: held already (an index twice) or staged
+  }
+  return true;
+}
+
+void HeldFeatures::add(TracedWeights& tw, Real c) {
+  // The entries that entered since the last add() were not in the last step's φ: those still
+  // absent join the trace now, and those below the threshold after this step's decay are dead,
+  // so that their add restarts from 0, as LazyTrace::add() does for an untouched entry.
+  LazyTrace& e = tw.e_;
+  const Real dead_below = e.dead_below();
+  for (const std::uint32_t k : entered_) {
+    Entry& entry = entry_[k];
+    if (!entry.fresh) continue;  // left (and maybe entered again) since: seen once
+    entry.fresh = false;
+    if (entry.unborn) {
+      e.stage_held(index_[k]);
+      entry.unborn = false;
+      continue;
+    }
+    const double x = x_[k];
+    const double stored = entry.base + x * h_;
+    if (!(std::abs(static_cast<Real>(stored)) < dead_below)) continue;
+    entry.base -= stored;  // stored = 0 from here
+    if (tw.with_correction_) tw.e_dot_w_ -= stored * tw.w_[index_[k]];  // w_k exact: nothing accumulated since it entered
+    tw.stored_squares_ -= stored * stored;
+    xs_ -= x * stored;
+  }
+  entered_.clear();
+  const double h = static_cast<double>(c) * static_cast<double>(e.inverse_scale());  // each stored_k grows by x_k·h
+  tw.e_dot_w_ += h * w_p_;                             // Σ Δstored_k·w_k
+  tw.stored_squares_ += (2 * xs_ + h * xx_) * h;       // Σ (s_k + x_k h)² − s_k²
+  xs_ += h * xx_;
+  h_ += h;
+  floor_ = static_cast<double>(x_min_) * h;
+  ++held_steps_;
+}
+
+bool HeldFeatures::settle_is_safe(const TracedWeights& tw) const noexcept {
+  // A margin below the floor: the held values become floats when released, rounded either way.
+  return tw.e_.evicts_only_below(static_cast<Real>(floor_ * (1 - 0x1p-20)));
+}
+
+double HeldFeatures::theta_of(const TracedWeights& tw, std::size_t k) const {
+  const Entry& entry = entry_[k];
+  const double x = x_[k];
+  const double along_e = entry.base * (tw.e_.sum() - entry.s_mark) + x * (g_ - entry.g_mark);
+  return tw.theta_[index_[k]] + static_cast<Real>(tw.alpha_theta_ * along_e - x * (c_ - entry.c_mark));
+}
+
+double HeldFeatures::theta_dot_next(const TracedWeights& tw, const SparseVector& next) const {
+  double sum = theta_p_;
+  for (std::size_t c = 0; c < changed_count_; ++c) {
+    const std::uint32_t k = changed_[c];
+    if (k < size_) sum -= x_[k] * theta_of(tw, k);
+    if (k < next_size_) sum += static_cast<double>(next.value(k)) * tw.theta_at(next.index(k));
+  }
+  return sum;
+}
+
+void HeldFeatures::updated(TracedWeights& tw, Real delta) {
+  const double a = static_cast<double>(delta) * static_cast<double>(tw.e_.scale());  // S grew by a
+  g_ += a * h_;
+  theta_p_ += tw.alpha_theta_ * a * xs_;
+  w_p_ += tw.alpha_w_ * a * xs_;
+}
+
+void HeldFeatures::correct_w(TracedWeights& tw, double amount) {
+  d_ += amount;
+  w_p_ -= amount * xx_;
+  tw.e_dot_w_ -= amount * xs_;  // Σ stored_k·Δw_k
+}
+
+void HeldFeatures::correct_theta(double amount) {
+  c_ += amount;
+  theta_p_ -= amount * xx_;
+}
+
+bool HeldFeatures::move(TracedWeights& tw, const SparseVector& next) {
+  for (std::size_t c = 0; c < changed_count_; ++c)
+    if (changed_[c] < size_) leave(tw, changed_[c]);
+  size_ = std::max(size_, next_size_);  // vacant positions in between until every new entry is in
+  for (std::size_t c = 0; c < changed_count_; ++c) {
+    const std::uint32_t k = changed_[c];
+    if (k >= next_size_) continue;
+    if (!enter(tw, k, next.index(k), next.value(k))) {  // an index twice in next
+      release_all(tw);
+      return false;
+    }
+  }
+  size_ = next_size_;
+  changed_count_ = 0;
+  Real x_min = size_ ? x_[0] : Real(0);
+  for (std::size_t k = 1; k < size_; ++k) x_min = std::min(x_min, x_[k]);
+  x_min_ = x_min;
+  if (size_ == 0) restart();
+  return size_ != 0;
+}
+
+void HeldFeatures::bring_up_to_date(TracedWeights& tw, std::size_t k) {
+  Entry& entry = entry_[k];
+  const Index i = index_[k];
+  const double x = x_[k];
+  const double sum = tw.e_.sum();
+  const double along_e = entry.base * (sum - entry.s_mark) + x * (g_ - entry.g_mark);
+  tw.theta_[i] += static_cast<Real>(tw.alpha_theta_ * along_e - x * (c_ - entry.c_mark));
+  if (tw.with_correction_) tw.w_[i] += static_cast<Real>(tw.alpha_w_ * along_e - x * (d_ - entry.d_mark));
+  entry.s_mark = sum;
+  entry.g_mark = g_;
+  entry.c_mark = c_;
+  entry.d_mark = d_;
+}
+
+void HeldFeatures::leave(TracedWeights& tw, std::size_t k) {
+  bring_up_to_date(tw, k);
+  Entry& entry = entry_[k];
+  const Index i = index_[k];
+  const double x = x_[k];
+  const double stored = entry.base + x * h_;
+  entry.fresh = false;
+  if (entry.unborn) {
+    entry.unborn = false;  // never staged: H has not moved since it entered, so stored is 0
+    tw.e_.release(i, 0);
+  } else {
+    tw.e_.release(i, static_cast<Real>(stored));
+  }
+  theta_p_ -= x * tw.theta_[i];
+  if (tw.with_correction_) w_p_ -= x * tw.w_[i];
+  xs_ -= x * stored;
+  xx_ -= x * x;
+  x_[k] = 0;
+}
+
+bool HeldFeatures::enter(TracedWeights& tw, std::size_t k, Index i, Real x) {
+  const Real stored = tw.e_.holdable(i);
+  if (!(stored >= 0)) return false;
+  TracedWeights::Listener listener = tw.listener();
+  const bool in_trace = tw.e_.hold(i, listener);  // v_i, w_i exact from here
+  Entry& entry = entry_[k];
+  const double xd = x;
+  entry.base = static_cast<double>(stored) - xd * h_;
+  entry.s_mark = tw.e_.sum();
+  entry.g_mark = g_;
+  entry.c_mark = c_;
+  entry.d_mark = d_;
+  entry.unborn = !in_trace;
+  if (!entry.fresh) entered_.push_back(static_cast<std::uint32_t>(k));
+  entry.fresh = true;
+  index_[k] = i;
+  x_[k] = x;
+  theta_p_ += xd * tw.theta_[i];
+  if (tw.with_correction_) w_p_ += xd * tw.w_[i];
+  xs_ += xd * stored;
+  xx_ += xd * xd;
+  return true;
+}
+
+}  // namespace horde

@@ -1,0 +1,96 @@
+// The entries of GTD(λ)'s current feature vector P, held out of the trace's per-step
+// bookkeeping, so that a step costs O(entries that change) instead of O(|φ|). In the paper's
+// workload one in five of the 289 active features changes per step; the others stay, and for
+// them every per-step change is the same function of a few scalars:
+//  - while entry k stays in P its trace value grows by x_k·c_t each step (e = ρ(Iφ + γλe),
+//    c_t = ρI), so its stored value (lazy_trace.h: e = scale·stored) is base_k + x_k·H with
+//    H = Σ_t c_t/scale_t, one sum for all; the trace sees LazyTrace::kHeld;
+//  - its pending update along e, Σ_t a_t·scale_t·stored_k(t), is base_k·(S − S_k) + x_k·(G − G_k)
+//    with G = Σ_t a_t·scale_t·H_t; the gradient corrections on P (v −= κ·x, w −= μ·x) add up in
+//    C = Σ κ and D = Σ μ: v_k and w_k are brought up to date only when k leaves P;
+//  - vᵀP, wᵀP, Σ x·stored and Σ x² are sums kept up to date by the step's scalars and by the
+//    entries that enter or leave, so that vᵀφ, wᵀφ, vᵀφ' and the changes of eᵀw and Σ stored²
+//    (traced_weights.h) need no pass over φ.
+// P moves to the next vector position by position (a tile coder keeps each tiling's tile at its
+// position), so only positions whose index or value differ are visited.
+// What can be held: an accumulating trace, values > 0, no index twice, stored values >= 0 and
+// c_t > 0. Then every held stored value is at least x_min·c_t/scale_t, and settle() is used only
+// when its evictions stay below that floor (LazyTrace::evicts_only_below). Anything else, and
+// every read from outside the step, first releases all (release_all): the learner then takes its
+// ordinary path with exact weights and trace, and holds again at its next step.
+// Numbers agree with the ordinary path to rounding, not to the bit (sums in double, in another
+// order); tests/core/held_features_test.cpp compares both with a plain implementation.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/real.h"
+#include "core/sparse_vector.h"
+
+namespace horde {
+
+class TracedWeights;
+
+class HeldFeatures {
+ public:
+  bool empty() const noexcept { return size_ == 0; }
+  bool matches(const SparseVector& phi) const noexcept;  // P == phi, position by position, to the bit
+  // P becomes phi (entries that leave released, new ones held). False, with nothing held, when
+  // phi cannot be held (see the top of this file).
+  bool hold(TracedWeights& tw, const SparseVector& phi);
+  void release_all(TracedWeights& tw);  // nothing held: every weight, trace value and sum exact as in the ordinary path
+  std::uint64_t held_steps() const noexcept { return held_steps_; }  // steps taken with P held (for tests and benchmarks)
+
+  // ---- one step of GTDLambda::update while held, in this order ----
+  void prepare(const TracedWeights& tw, const SparseVector& next);  // finds the positions where next differs from P (no checks yet), prefetches them
+  void add(TracedWeights& tw, Real c);     // e += c·P, after decay(): O(1), plus staging P's entries new to the trace
+  bool settle_is_safe(const TracedWeights& tw) const noexcept;  // the cap evicts none of P's entries
+  double theta_dot() const noexcept { return theta_p_; }  // vᵀP (v as the learner's true weights)
+  double w_dot() const noexcept { return w_p_; }          // wᵀP
+  bool next_is_holdable(const TracedWeights& tw, const SparseVector& next) const;  // after settle(): prepare()'s next can be held
+  double theta_dot_next(const TracedWeights& tw, const SparseVector& next) const;  // vᵀnext, reading only the positions that differ
+  void updated(TracedWeights& tw, Real delta);  // after tw.update(δ): the sums follow v += α_v δ e, w += α_w δ e
+  void correct_w(TracedWeights& tw, double amount);  // w −= amount·P
+  bool move(TracedWeights& tw, const SparseVector& next);  // P becomes prepare()'s next; false when it could not (all released)
+  void correct_theta(double amount);                 // v −= amount·P
+
+ private:
+  struct Entry {        // what a held position keeps besides its index and value
+    double base;        // stored = base + x·H
+    double s_mark;      // S, G, C, D when v_k and w_k were last brought up to date
+    double g_mark;
+    double c_mark;
+    double d_mark;
+    bool unborn;        // absent from the trace until the next add() stages it
+    bool fresh;         // entered since the last add(), which applies the threshold to it as to an untouched entry
+  };
+  void reserve(std::size_t n);                                   // room for n positions (allocates only when P grows)
+  void leave(TracedWeights& tw, std::size_t k);                  // position k released, left vacant
+  bool enter(TracedWeights& tw, std::size_t k, Index i, Real x); // vacant position k holds (i, x); false if i cannot be held
+  void bring_up_to_date(TracedWeights& tw, std::size_t k);       // v, w of position k exact, its marks now
+  double theta_of(const TracedWeights& tw, std::size_t k) const; // v of held position k, exact, without writing
+  void restart() noexcept;                                       // the sums and scalars of an empty P
+
+  std::vector<Index> index_;        // P's indices by position
+  std::vector<Real> x_;             // P's values (0: a vacant position during a move)
+  std::vector<Entry> entry_;
+  std::vector<std::uint32_t> changed_;  // positions where prepare()'s next differs from P: the first changed_count_
+  std::size_t changed_count_ = 0;
+  std::vector<std::uint32_t> entered_;  // positions entered since the last add() (some may have left: not fresh)
+  std::size_t size_ = 0;            // |P|
+  std::size_t next_size_ = 0;       // |next| of prepare()
+  double h_ = 0;                    // H = Σ c/scale
+  double g_ = 0;                    // G = Σ a·scale·H
+  double c_ = 0;                    // C = Σ κ (v's corrections on P)
+  double d_ = 0;                    // D = Σ μ (w's corrections on P)
+  double theta_p_ = 0;              // vᵀP
+  double w_p_ = 0;                  // wᵀP
+  double xs_ = 0;                   // Σ x·stored over P
+  double xx_ = 0;                   // Σ x² over P
+  Real x_min_ = 0;                  // smallest value in P
+  double floor_ = 0;                // x_min·c/scale of the last add(): no held stored value is below it
+  std::uint64_t held_steps_ = 0;
+};
+
+}  // namespace horde
