@@ -28,8 +28,9 @@ void HeldFeatures::reserve(std::size_t n) {
 void HeldFeatures::restart() noexcept {
   size_ = next_size_ = 0;
   h_ = g_ = c_ = d_ = 0;
-  theta_p_ = w_p_ = xs_ = xx_ = 0;
-  x_min_ = 0;
+  sums_ = Sums{};
+  x_min_ = kNoValue;
+  x_min_count_ = 0;
   floor_ = 0;
   changed_count_ = 0;
   entered_.clear();
@@ -47,7 +48,7 @@ bool HeldFeatures::hold(TracedWeights& tw, const SparseVector& phi) {
 
 void HeldFeatures::release_all(TracedWeights& tw) {
   for (std::size_t k = 0; k < size_; ++k)
-    if (x_[k] != 0) leave(tw, k);
+    if (x_[k] != 0) leave(tw, k, sums_);
   restart();
 }
 
@@ -116,13 +117,13 @@ void HeldFeatures::add(TracedWeights& tw, Real c) {
     entry.base -= stored;  // stored = 0 from here
     if (tw.with_correction_) tw.e_dot_w_ -= stored * tw.w_[index_[k]];  // w_k exact: nothing accumulated since it entered
     tw.stored_squares_ -= stored * stored;
-    xs_ -= x * stored;
+    sums_.xs -= x * stored;
   }
   entered_.clear();
   const double h = static_cast<double>(c) * static_cast<double>(e.inverse_scale());  // each stored_k grows by x_k·h
-  tw.e_dot_w_ += h * w_p_;                             // Σ Δstored_k·w_k
-  tw.stored_squares_ += (2 * xs_ + h * xx_) * h;       // Σ (s_k + x_k h)² − s_k²
-  xs_ += h * xx_;
+  tw.e_dot_w_ += h * sums_.w_p;                            // Σ Δstored_k·w_k
+  tw.stored_squares_ += (2 * sums_.xs + h * sums_.xx) * h;  // Σ (s_k + x_k h)² − s_k²
+  sums_.xs += h * sums_.xx;
   h_ += h;
   floor_ = static_cast<double>(x_min_) * h;
   ++held_steps_;
@@ -141,7 +142,7 @@ double HeldFeatures::theta_of(const TracedWeights& tw, std::size_t k) const {
 }
 
 double HeldFeatures::theta_dot_next(const TracedWeights& tw, const SparseVector& next) const {
-  double sum = theta_p_;
+  double sum = sums_.theta_p;
   for (std::size_t c = 0; c < changed_count_; ++c) {
     const std::uint32_t k = changed_[c];
     if (k < size_) sum -= x_[k] * theta_of(tw, k);
@@ -153,40 +154,53 @@ double HeldFeatures::theta_dot_next(const TracedWeights& tw, const SparseVector&
 void HeldFeatures::updated(TracedWeights& tw, Real delta) {
   const double a = static_cast<double>(delta) * static_cast<double>(tw.e_.scale());  // S grew by a
   g_ += a * h_;
-  theta_p_ += tw.alpha_theta_ * a * xs_;
-  w_p_ += tw.alpha_w_ * a * xs_;
+  sums_.theta_p += tw.alpha_theta_ * a * sums_.xs;
+  sums_.w_p += tw.alpha_w_ * a * sums_.xs;
 }
 
 void HeldFeatures::correct_w(TracedWeights& tw, double amount) {
   d_ += amount;
-  w_p_ -= amount * xx_;
-  tw.e_dot_w_ -= amount * xs_;  // Σ stored_k·Δw_k
+  sums_.w_p -= amount * sums_.xx;
+  tw.e_dot_w_ -= amount * sums_.xs;  // Σ stored_k·Δw_k
 }
 
 void HeldFeatures::correct_theta(double amount) {
   c_ += amount;
-  theta_p_ -= amount * xx_;
+  sums_.theta_p -= amount * sums_.xx;
 }
 
 bool HeldFeatures::move(TracedWeights& tw, const SparseVector& next) {
+  Sums change;  // in registers through the loops, added once
   for (std::size_t c = 0; c < changed_count_; ++c)
-    if (changed_[c] < size_) leave(tw, changed_[c]);
+    if (changed_[c] < size_) leave(tw, changed_[c], change);
   size_ = std::max(size_, next_size_);  // vacant positions in between until every new entry is in
   for (std::size_t c = 0; c < changed_count_; ++c) {
     const std::uint32_t k = changed_[c];
     if (k >= next_size_) continue;
-    if (!enter(tw, k, next.index(k), next.value(k))) {  // an index twice in next
+    if (!enter(tw, k, next.index(k), next.value(k), change)) {  // an index twice in next
+      sums_ += change;
       release_all(tw);
       return false;
     }
   }
+  sums_ += change;
   size_ = next_size_;
   changed_count_ = 0;
-  Real x_min = size_ ? x_[0] : Real(0);
-  for (std::size_t k = 1; k < size_; ++k) x_min = std::min(x_min, x_[k]);
+  if (size_ == 0) {
+    restart();
+    return false;
+  }
+  if (x_min_count_ == 0) recount_x_min();  // the last of the smallest values left
+  return true;
+}
+
+void HeldFeatures::recount_x_min() noexcept {
+  Real x_min = kNoValue;
+  for (std::size_t k = 0; k < size_; ++k) x_min = std::min(x_min, x_[k]);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < size_; ++k) count += x_[k] == x_min;
   x_min_ = x_min;
-  if (size_ == 0) restart();
-  return size_ != 0;
+  x_min_count_ = count;
 }
 
 void HeldFeatures::bring_up_to_date(TracedWeights& tw, std::size_t k) {
@@ -203,7 +217,7 @@ void HeldFeatures::bring_up_to_date(TracedWeights& tw, std::size_t k) {
   entry.d_mark = d_;
 }
 
-void HeldFeatures::leave(TracedWeights& tw, std::size_t k) {
+void HeldFeatures::leave(TracedWeights& tw, std::size_t k, Sums& sums) {
   bring_up_to_date(tw, k);
   Entry& entry = entry_[k];
   const Index i = index_[k];
@@ -216,14 +230,15 @@ void HeldFeatures::leave(TracedWeights& tw, std::size_t k) {
   } else {
     tw.e_.release(i, static_cast<Real>(stored));
   }
-  theta_p_ -= x * tw.theta_[i];
-  if (tw.with_correction_) w_p_ -= x * tw.w_[i];
-  xs_ -= x * stored;
-  xx_ -= x * x;
+  sums.theta_p -= x * tw.theta_[i];
+  if (tw.with_correction_) sums.w_p -= x * tw.w_[i];
+  sums.xs -= x * stored;
+  sums.xx -= x * x;
+  if (x_[k] == x_min_) --x_min_count_;
   x_[k] = 0;
 }
 
-bool HeldFeatures::enter(TracedWeights& tw, std::size_t k, Index i, Real x) {
+bool HeldFeatures::enter(TracedWeights& tw, std::size_t k, Index i, Real x, Sums& sums) {
   const Real stored = tw.e_.holdable(i);
   if (!(stored >= 0)) return false;
   TracedWeights::Listener listener = tw.listener();
@@ -240,10 +255,15 @@ bool HeldFeatures::enter(TracedWeights& tw, std::size_t k, Index i, Real x) {
   entry.fresh = true;
   index_[k] = i;
   x_[k] = x;
-  theta_p_ += xd * tw.theta_[i];
-  if (tw.with_correction_) w_p_ += xd * tw.w_[i];
-  xs_ += xd * stored;
-  xx_ += xd * xd;
+  if (x < x_min_) {
+    x_min_ = x;
+    x_min_count_ = 0;
+  }
+  if (x == x_min_) ++x_min_count_;
+  sums.theta_p += xd * tw.theta_[i];
+  if (tw.with_correction_) sums.w_p += xd * tw.w_[i];
+  sums.xs += xd * stored;
+  sums.xx += xd * xd;
   return true;
 }
 

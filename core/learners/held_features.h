@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/real.h"
@@ -46,8 +47,8 @@ class HeldFeatures {
   void prepare(const TracedWeights& tw, const SparseVector& next);  // finds the positions where next differs from P (no checks yet), prefetches them
   void add(TracedWeights& tw, Real c);     // e += c·P, after decay(): O(1), plus staging P's entries new to the trace
   bool settle_is_safe(const TracedWeights& tw) const noexcept;  // the cap evicts none of P's entries
-  double theta_dot() const noexcept { return theta_p_; }  // vᵀP (v as the learner's true weights)
-  double w_dot() const noexcept { return w_p_; }          // wᵀP
+  double theta_dot() const noexcept { return sums_.theta_p; }  // vᵀP (v as the learner's true weights)
+  double w_dot() const noexcept { return sums_.w_p; }          // wᵀP
   bool next_is_holdable(const TracedWeights& tw, const SparseVector& next) const;  // after settle(): prepare()'s next can be held
   double theta_dot_next(const TracedWeights& tw, const SparseVector& next) const;  // vᵀnext, reading only the positions that differ
   void updated(TracedWeights& tw, Real delta);  // after tw.update(δ): the sums follow v += α_v δ e, w += α_w δ e
@@ -65,12 +66,29 @@ class HeldFeatures {
     bool unborn;        // absent from the trace until the next add() stages it
     bool fresh;         // entered since the last add(), which applies the threshold to it as to an untouched entry
   };
-  void reserve(std::size_t n);                                   // room for n positions (allocates only when P grows)
-  void leave(TracedWeights& tw, std::size_t k);                  // position k released, left vacant
-  bool enter(TracedWeights& tw, std::size_t k, Index i, Real x); // vacant position k holds (i, x); false if i cannot be held
+  struct Sums {          // the sums over P kept up to date
+    double theta_p = 0;  // vᵀP
+    double w_p = 0;      // wᵀP
+    double xs = 0;       // Σ x·stored
+    double xx = 0;       // Σ x²
+    Sums& operator+=(const Sums& o) noexcept {
+      theta_p += o.theta_p;
+      w_p += o.w_p;
+      xs += o.xs;
+      xx += o.xx;
+      return *this;
+    }
+  };
+  void reserve(std::size_t n);  // room for n positions (allocates only when P grows)
+  // Position k released and left vacant; its terms taken out of sums.
+  void leave(TracedWeights& tw, std::size_t k, Sums& sums);
+  // Vacant position k holds (i, x), its terms added to sums; false if i cannot be held.
+  bool enter(TracedWeights& tw, std::size_t k, Index i, Real x, Sums& sums);
   void bring_up_to_date(TracedWeights& tw, std::size_t k);       // v, w of position k exact, its marks now
   double theta_of(const TracedWeights& tw, std::size_t k) const; // v of held position k, exact, without writing
   void restart() noexcept;                                       // the sums and scalars of an empty P
+  void recount_x_min() noexcept;                                 // x_min_ and x_min_count_ from P's values
+  static constexpr Real kNoValue = std::numeric_limits<Real>::infinity();
 
   std::vector<Index> index_;        // P's indices by position
   std::vector<Real> x_;             // P's values (0: a vacant position during a move)
@@ -84,11 +102,9 @@ class HeldFeatures {
   double g_ = 0;                    // G = Σ a·scale·H
   double c_ = 0;                    // C = Σ κ (v's corrections on P)
   double d_ = 0;                    // D = Σ μ (w's corrections on P)
-  double theta_p_ = 0;              // vᵀP
-  double w_p_ = 0;                  // wᵀP
-  double xs_ = 0;                   // Σ x·stored over P
-  double xx_ = 0;                   // Σ x² over P
-  Real x_min_ = 0;                  // smallest value in P
+  Sums sums_;
+  Real x_min_ = kNoValue;           // smallest value in P (kNoValue when empty)
+  std::size_t x_min_count_ = 0;     // positions holding it
   double floor_ = 0;                // x_min·c/scale of the last add(): no held stored value is below it
   std::uint64_t held_steps_ = 0;
 };

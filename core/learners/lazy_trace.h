@@ -125,8 +125,18 @@ class LazyTrace {
   template <class Pass>
   Pass add_each(const SparseVector& phi, Index stride, Index offset, Real c, Pass pass);
   template <class L>
-  void settle(L& listener);                           // ends the adds: threshold and cap
+  void settle(L& listener) {                          // ends the adds: threshold and cap
+    begin_settle(listener);
+    finish_settle(listener);
+  }
   void settle() { NoTraceListener l; settle(l); }
+  // settle() in two halves, for a caller with work to overlap with the cache misses of the
+  // evicted entries (begin_settle chooses them and starts loading their lines): in between,
+  // only reads (stored_at, pending, holdable, dot), no adds.
+  template <class L>
+  void begin_settle(L& listener);
+  template <class L>
+  void finish_settle(L& listener);
   void accumulate(double a) noexcept {  // weights += a·α·e, deferred
     accumulated_ += a * static_cast<double>(scale_);
     if (a != 0) nothing_pending_ = false;
@@ -380,6 +390,7 @@ class LazyTrace {
   // per-row and per-entry flushes test it, where one bool is cheaper than the two tests.
   bool uniform_marks_ = true;
   double uniform_mark_ = 0;
+  bool settling_over_cap_ = false;      // between begin_settle and finish_settle: the cap evicts doomed_
   void set_uniform_marks(double mark) noexcept {
     uniform_marks_ = true;
     uniform_mark_ = mark;
@@ -998,18 +1009,24 @@ template <class L>
 }
 
 template <class L>
-void LazyTrace::settle(L& listener) {
+void LazyTrace::begin_settle(L& listener) {
   select_dead();
   remove_doomed(listener);
   if (staged_count_ != 0) note_mark(accumulated_);  // every insertion below takes this mark
-  const bool over_cap = index_.size() + staged_count_ > params_.cap;
-  if (over_cap) {
-    select_evictions();
-    // The evicted entries left φ long ago: their slots (and weights) are cache misses, started together.
-    for (const std::uint32_t k : doomed_) {
-      prefetch(index_[k]);
-      if constexpr (kPrefetchesFlushes<L>) listener.prefetch_flush(index_[k]);
-    }
+  settling_over_cap_ = index_.size() + staged_count_ > params_.cap;
+  if (!settling_over_cap_) return;
+  select_evictions();
+  // The evicted entries left φ long ago: their slots (and weights) are cache misses, started together.
+  for (const std::uint32_t k : doomed_) {
+    prefetch(index_[k]);
+    if constexpr (kPrefetchesFlushes<L>) listener.prefetch_flush(index_[k]);
+  }
+}
+
+template <class L>
+void LazyTrace::finish_settle(L& listener) {
+  if (settling_over_cap_) {
+    settling_over_cap_ = false;
     // Survivors take the places of the evicted entries (ascending), which saves a swap-remove
     // and an append per pair. Every place is taken: before settle() at most cap entries are
     // stored, so the survivors (cap − stored + evicted) are at least as many as the evicted.

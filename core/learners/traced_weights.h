@@ -88,6 +88,8 @@ class TracedWeights {
   // actor's gradient rows; LazyTrace::add_gradient_rows, which stages no sure losers).
   void add_gradient_rows(const SparseVector& rows, Index count, Real c, const Real* g);
   void settle();                                 // threshold and cap
+  void begin_settle() { Listener l = listener(); e_.begin_settle(l); }    // settle() in two halves (LazyTrace::begin_settle):
+  void finish_settle() { Listener l = listener(); e_.finish_settle(l); }  // reads only in between (dot, theta_at)
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
   bool refresh_due() const noexcept { return (steps_ + 1) % kRefreshEvery == 0; }  // the next update() flushes all
