@@ -42,10 +42,11 @@ Real GTDLambda::update(const SparseVector& phi, const SparseVector& phi_next, co
   const bool bootstrap = t.gamma_next != 0;
   require_indices_below(where, "phi", phi, params_.memory);
   if (bootstrap) require_indices_below(where, "phi_next", phi_next, params_.memory);
-  // The held path needs e's add to be c·φ with c > 0, a decay without renormalisation or reset,
-  // no exact refresh of eᵀw in this step, and φ holdable (held_features.h).
-  const Real c = t.rho * t.interest;
-  if (c > 0 && vw_.trace().decay_is_local(t.rho * t.gamma * t.lambda) && !vw_.refresh_due() &&
+  // The held path needs e's add to be c·φ with c > 0, a decay without renormalisation or reset
+  // that leaves every held entry above the threshold, no exact refresh of eᵀw in this step, and
+  // φ holdable (held_features.h).
+  const Real c = t.rho * t.interest, decay = t.rho * t.gamma * t.lambda;
+  if (c > 0 && vw_.trace().decay_is_local(decay) && held_.survives_decay(vw_, decay) && !vw_.refresh_due() &&
       (held_.matches(phi) || held_.hold(vw_, phi)))
     return held_update(phi, phi_next, t, bootstrap);
   release();

@@ -22,6 +22,7 @@ void HeldFeatures::reserve(std::size_t n) {
   x_.resize(n, Real(0));
   entry_.resize(n);
   changed_.resize(n + 16);  // changed_positions() stores whole chunks
+  source_.resize(n + 16);
   entered_.reserve(n);
 }
 
@@ -31,7 +32,7 @@ void HeldFeatures::restart() noexcept {
   sums_ = Sums{};
   x_min_ = kNoValue;
   x_min_count_ = 0;
-  floor_ = 0;
+  floor_ = kNoValue;  // no entry of P has had an add
   changed_count_ = 0;
   entered_.clear();
 }
@@ -84,16 +85,31 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
   }
 }
 
-bool HeldFeatures::next_is_holdable(const TracedWeights& tw, const SparseVector& next) const {
+bool HeldFeatures::next_is_holdable(const TracedWeights& tw, const SparseVector& next) {
   if (next.size() != next_size_) return false;
   for (std::size_t c = 0; c < changed_count_; ++c) {
     const std::uint32_t k = changed_[c];
+    source_[c] = -1;
     if (k >= next_size_) continue;
     const Real x = next.value(k);
     if (!(x > 0) || !std::isfinite(x)) return false;
-    if (!(tw.e_.holdable(next.index(k)) >= 0)) return false;  // NaN: held already (an index twice) or staged
+    const Index i = next.index(k);
+    if (tw.e_.holdable(i) >= 0) continue;
+    // Held already (or staged with this step's held entries): fine when it is held at a
+    // position that leaves, which releases it before it enters here; else i would be in
+    // next twice.
+    source_[c] = leaving_position(i);
+    if (source_[c] < 0) return false;
   }
   return true;
+}
+
+std::int32_t HeldFeatures::leaving_position(Index i) const noexcept {
+  for (std::size_t c = 0; c < changed_count_; ++c) {
+    const std::uint32_t k = changed_[c];
+    if (k < size_ && index_[k] == i && x_[k] != 0) return static_cast<std::int32_t>(k);
+  }
+  return -1;
 }
 
 void HeldFeatures::add(TracedWeights& tw, Real c) {
@@ -129,6 +145,10 @@ void HeldFeatures::add(TracedWeights& tw, Real c) {
   ++held_steps_;
 }
 
+bool HeldFeatures::survives_decay(const TracedWeights& tw, Real factor) const noexcept {
+  return !(static_cast<Real>(floor_) < tw.e_.dead_below_after(factor));
+}
+
 bool HeldFeatures::settle_is_safe(const TracedWeights& tw) const noexcept {
   // A margin below the floor: the held values become floats when released, rounded either way.
   return tw.e_.evicts_only_below(static_cast<Real>(floor_ * (1 - 0x1p-20)));
@@ -146,7 +166,11 @@ double HeldFeatures::theta_dot_next(const TracedWeights& tw, const SparseVector&
   for (std::size_t c = 0; c < changed_count_; ++c) {
     const std::uint32_t k = changed_[c];
     if (k < size_) sum -= x_[k] * theta_of(tw, k);
-    if (k < next_size_) sum += static_cast<double>(next.value(k)) * tw.theta_at(next.index(k));
+    if (k < next_size_) {
+      const std::int32_t from = source_[c];  // held at a leaving position: its v from there
+      const double theta = from >= 0 ? theta_of(tw, static_cast<std::size_t>(from)) : tw.theta_at(next.index(k));
+      sum += static_cast<double>(next.value(k)) * theta;
+    }
   }
   return sum;
 }

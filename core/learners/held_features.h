@@ -43,13 +43,18 @@ class HeldFeatures {
   void release_all(TracedWeights& tw);  // nothing held: every weight, trace value and sum exact as in the ordinary path
   std::uint64_t held_steps() const noexcept { return held_steps_; }  // steps taken with P held (for tests and benchmarks)
 
+  // No entry of P is dead after decay(factor): each got x·c/scale at the last add(), so none is
+  // below the threshold as long as that floor is not. (Entries that entered since have their
+  // own check in add().) Else an add() would have to restart some of them: release first.
+  bool survives_decay(const TracedWeights& tw, Real factor) const noexcept;
+
   // ---- one step of GTDLambda::update while held, in this order ----
   void prepare(const TracedWeights& tw, const SparseVector& next);  // finds the positions where next differs from P (no checks yet), prefetches them
   void add(TracedWeights& tw, Real c);     // e += c·P, after decay(): O(1), plus staging P's entries new to the trace
   bool settle_is_safe(const TracedWeights& tw) const noexcept;  // the cap evicts none of P's entries
   double theta_dot() const noexcept { return sums_.theta_p; }  // vᵀP (v as the learner's true weights)
   double w_dot() const noexcept { return sums_.w_p; }          // wᵀP
-  bool next_is_holdable(const TracedWeights& tw, const SparseVector& next) const;  // after settle(): prepare()'s next can be held
+  bool next_is_holdable(const TracedWeights& tw, const SparseVector& next);  // prepare()'s next can be held (before or after settle())
   double theta_dot_next(const TracedWeights& tw, const SparseVector& next) const;  // vᵀnext, reading only the positions that differ
   void updated(TracedWeights& tw, Real delta);  // after tw.update(δ): the sums follow v += α_v δ e, w += α_w δ e
   void correct_w(TracedWeights& tw, double amount);  // w −= amount·P
@@ -86,6 +91,7 @@ class HeldFeatures {
   bool enter(TracedWeights& tw, std::size_t k, Index i, Real x, Sums& sums);
   void bring_up_to_date(TracedWeights& tw, std::size_t k);       // v, w of position k exact, its marks now
   double theta_of(const TracedWeights& tw, std::size_t k) const; // v of held position k, exact, without writing
+  std::int32_t leaving_position(Index i) const noexcept;         // a position that holds i and leaves in the move, or -1
   void restart() noexcept;                                       // the sums and scalars of an empty P
   void recount_x_min() noexcept;                                 // x_min_ and x_min_count_ from P's values
   static constexpr Real kNoValue = std::numeric_limits<Real>::infinity();
@@ -95,6 +101,7 @@ class HeldFeatures {
   std::vector<Entry> entry_;
   std::vector<std::uint32_t> changed_;  // positions where prepare()'s next differs from P: the first changed_count_
   std::size_t changed_count_ = 0;
+  std::vector<std::int32_t> source_;    // per changed position: where its new index is held now (it leaves there), or -1
   std::vector<std::uint32_t> entered_;  // positions entered since the last add() (some may have left: not fresh)
   std::size_t size_ = 0;            // |P|
   std::size_t next_size_ = 0;       // |next| of prepare()
@@ -105,7 +112,7 @@ class HeldFeatures {
   Sums sums_;
   Real x_min_ = kNoValue;           // smallest value in P (kNoValue when empty)
   std::size_t x_min_count_ = 0;     // positions holding it
-  double floor_ = 0;                // x_min·c/scale of the last add(): no held stored value is below it
+  double floor_ = kNoValue;         // x_min·c/scale of the last add(): no held stored value is below it
   std::uint64_t held_steps_ = 0;
 };
 

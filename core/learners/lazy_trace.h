@@ -202,6 +202,9 @@ class LazyTrace {
   bool evicts_only_below(Real floor) const noexcept;
   double sum() const noexcept { return accumulated_; }            // S
   Real dead_below() const noexcept { return dead_below_; }        // an untouched entry with |stored| below it is dead (add() restarts it)
+  Real dead_below_after(Real factor) const noexcept {             // dead_below() after decay(factor), when decay_is_local(factor)
+    return params_.threshold * (1 / (scale_ * factor));           // as decay() computes it
+  }
   Real inverse_scale() const noexcept { return inverse_scale_; }  // 1 / scale(): a value times it is in stored units
 
   std::size_t cap() const noexcept { return params_.cap; }

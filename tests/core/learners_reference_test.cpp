@@ -149,7 +149,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, GTDLambdaHeld,
                          ::testing::Values(test::HeldCase{"CapAndThreshold", 25, 1e-3, true, false},
                                            test::HeldCase{"CapBinary", 25, 0, false, false},
                                            test::HeldCase{"NoCapThreshold", 1000, 1e-3, true, false},
-                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true}),
+                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true},
+                                           test::HeldCase{"ThresholdReachesStayingEntries", 25, 0.3, true, false}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(LearnersAgainstReference, EmphaticTD) {

@@ -171,7 +171,7 @@ inline void expect_held_gtd_matches_reference(const HeldCase& c, double toleranc
   ASSERT_TRUE(close(gtd.weights(), ref.v, kSteps, tolerance));
   ASSERT_TRUE(close(gtd.correction_weights(), ref.w, kSteps, tolerance));
   EXPECT_GT(gtd.held_steps(), kSteps * 6 / 10u);  // the held path did most of the work
-  if (c.cap < 100) {
+  if (c.cap < 100 && c.threshold < 0.1) {  // a high threshold keeps the trace under the cap most of the time
     EXPECT_GT(gtd.trace().evictions(), 1000u);
   }
 }

@@ -20,7 +20,8 @@ TEST_P(FloatGTDLambdaHeld, MatchesReference) {
 INSTANTIATE_TEST_SUITE_P(Cases, FloatGTDLambdaHeld,
                          ::testing::Values(test::HeldCase{"CapAndThreshold", 25, 1e-3, true, false},
                                            test::HeldCase{"CapBinary", 25, 0, false, false},
-                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true}),
+                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true},
+                                           test::HeldCase{"ThresholdReachesStayingEntries", 25, 0.3, true, false}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
