@@ -46,19 +46,24 @@ Real GTDLambda::update(const SparseVector& phi, const SparseVector& phi_next, co
   // that leaves every held entry above the threshold, no exact refresh of eᵀw in this step, and
   // φ holdable (held_features.h).
   const Real c = t.rho * t.interest, decay = t.rho * t.gamma * t.lambda;
-  if (c > 0 && vw_.trace().decay_is_local(decay) && held_.survives_decay(vw_, decay) && !vw_.refresh_due() &&
-      (held_.matches(phi) || held_.hold(vw_, phi)))
-    return held_update(phi, phi_next, t, bootstrap);
+  if (c > 0 && vw_.trace().held_shift(decay) != 0 && held_.survives_decay(vw_, decay) && !vw_.refresh_due() &&
+      (held_.matches(phi) || held_.hold(vw_, phi))) {
+    const Real shift = vw_.trace().held_shift(decay);  // again: holding φ may have changed the trace's bins
+    if (shift != 0) return held_update(phi, phi_next, t, bootstrap, shift);
+  }
   release();
   return ordinary_update(phi, phi_next, t, bootstrap);
 }
 
-Real GTDLambda::held_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap) {
+Real GTDLambda::held_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap,
+                            Real shift) {
   // The ordinary step below with φ = P held: e += c·φ, vᵀφ, wᵀφ, the changes of eᵀw and the
   // corrections on φ and φ' are scalars; only the positions where φ' differs from φ are read.
   // Whatever cannot stay held is released, and the rest of the step is the ordinary one.
   if (bootstrap) held_.prepare(vw_, phi_next);
+  const double sum_before = vw_.trace().sum();
   vw_.decay(t.rho * t.gamma * t.lambda);
+  if (shift != 1) held_.shifted(shift, sum_before);  // the trace renormalised, keeping P held
   held_.add(vw_, t.rho * t.interest);
   const Real v_phi = static_cast<Real>(held_.theta_dot());
   const Real w_phi = static_cast<Real>(held_.w_dot());

@@ -49,7 +49,8 @@ class GTDLambda {
   std::uint64_t held_steps() const noexcept { return held_.held_steps(); }  // updates that took the held path
 
  private:
-  Real held_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap);
+  // update() with φ held; shift: LazyTrace::held_shift() of this step's decay (1 or a power of two).
+  Real held_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap, Real shift);
   Real ordinary_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap);
   void release() const { held_.release_all(vw_); }  // before any read from outside update()
 

@@ -149,6 +149,18 @@ bool HeldFeatures::survives_decay(const TracedWeights& tw, Real factor) const no
   return !(static_cast<Real>(floor_) < tw.e_.dead_below_after(factor));
 }
 
+void HeldFeatures::shifted(Real by, double sum_before) noexcept {
+  const double up = by, down = 1 / up;  // powers of two: every product below is exact
+  for (std::size_t k = 0; k < size_; ++k) {
+    Entry& entry = entry_[k];
+    entry.base *= up;
+    entry.s_mark = (entry.s_mark - sum_before) * down;  // as LazyTrace::shift_storage() moves the marks
+  }
+  h_ *= up;
+  sums_.xs *= up;
+  floor_ *= up;
+}
+
 bool HeldFeatures::settle_is_safe(const TracedWeights& tw) const noexcept {
   // A margin below the floor: the held values become floats when released, rounded either way.
   return tw.e_.evicts_only_below(static_cast<Real>(floor_ * (1 - 0x1p-20)));

@@ -48,6 +48,10 @@ class HeldFeatures {
   // own check in add().) Else an add() would have to restart some of them: release first.
   bool survives_decay(const TracedWeights& tw, Real factor) const noexcept;
 
+  // After a decay() whose held_shift() was by (a power of two, not 1): the held stored values
+  // and their marks of S follow the trace's shift (stored·by, (mark − S)/by, S = 0), exactly.
+  void shifted(Real by, double sum_before) noexcept;
+
   // ---- one step of GTDLambda::update while held, in this order ----
   void prepare(const TracedWeights& tw, const SparseVector& next);  // finds the positions where next differs from P (no checks yet), prefetches them
   void add(TracedWeights& tw, Real c);     // e += c·P, after decay(): O(1), plus staging P's entries new to the trace

@@ -188,7 +188,7 @@ class LazyTrace {
   // A held entry stays in the packed arrays, so it counts for the cap, but its holder keeps its
   // stored value and pending update: here its stored value reads kHeld (+∞), which sits in the
   // top bin, is never dead and never below an eviction scan's edges. While entries are held,
-  // only decay() when decay_is_local(), add-free settle() when evicts_only_below() the holder's
+  // only decay() when held_shift() is not 0, add-free settle() when evicts_only_below() the holder's
   // floor, accumulate() and the calls below may be used; every other reader needs them released.
   static constexpr Real kHeld = std::numeric_limits<Real>::infinity();
   Real holdable(Index i) const noexcept;     // i's stored value (0 when absent) if hold() may take it, else NaN (held, staged)
@@ -196,14 +196,17 @@ class LazyTrace {
   bool hold(Index i, L& listener);           // stored i: flushed, then held (true); absent i: held unborn (false), staged later by stage_held
   void stage_held(Index i);                  // absent i joins this step's new entries as held (after decay, before settle)
   void release(Index i, Real stored) noexcept;  // held i (stored or staged) takes this value, its weights up to date, touched now; unborn: absent again
-  bool decay_is_local(Real factor) const noexcept;  // decay(factor) will neither clear, restart, renormalise nor reset S
+  // What decay(factor) will do to held entries: 1 when it only scales, 2^p when it also shifts
+  // the stored values by 2^p (shift_storage(), which keeps them held: the holder then scales
+  // its own), 0 when it would clear, restart, reset S or flush (release them first).
+  Real held_shift(Real factor) const noexcept;
   // settle() would evict only entries below floor's bin (or none), so none of the held entries
   // whose true |stored| is at least floor. Counts stored entries only: staged non-held ones make it stricter.
   bool evicts_only_below(Real floor) const noexcept;
   double sum() const noexcept { return accumulated_; }            // S
   Real dead_below() const noexcept { return dead_below_; }        // an untouched entry with |stored| below it is dead (add() restarts it)
-  Real dead_below_after(Real factor) const noexcept {             // dead_below() after decay(factor), when decay_is_local(factor)
-    return params_.threshold * (1 / (scale_ * factor));           // as decay() computes it
+  Real dead_below_after(Real factor) const noexcept {  // dead_below() after decay(factor), in today's stored units
+    return params_.threshold * (1 / (scale_ * factor));
   }
   Real inverse_scale() const noexcept { return inverse_scale_; }  // 1 / scale(): a value times it is in stored units
 
@@ -317,6 +320,9 @@ class LazyTrace {
   // leave the normal range of the bins (zero, subnormal, NaN or infinite entries, or a shift
   // too large): then the caller flushes and renormalises by scale itself.
   Real shift_storage() noexcept;
+  // shift_storage()'s conditions at this scale: true with the bins in use [low, high] (held
+  // entries aside) and the exponent p of the shift, false when the shift cannot be made.
+  bool shift_bins(Real scale, int& low, int& high, int& p) const noexcept;
   void shift_histogram(int low, int high, int by) noexcept;  // bins [low, high] (all in use) move by `by`; groups recounted
   void select_dead();                              // doomed_ = untouched entries below the threshold
   void select_evictions();                         // doomed_ and staged_bin_ = -1: the cap's victims
@@ -394,6 +400,7 @@ class LazyTrace {
   bool uniform_marks_ = true;
   double uniform_mark_ = 0;
   bool settling_over_cap_ = false;      // between begin_settle and finish_settle: the cap evicts doomed_
+  std::size_t held_stored_ = 0;         // held entries in the packed arrays (derived, not saved: none when saved)
   void set_uniform_marks(double mark) noexcept {
     uniform_marks_ = true;
     uniform_mark_ = mark;
@@ -638,6 +645,7 @@ bool LazyTrace::hold(Index i, L& listener) {
   count(bin_of(stored_[k]), -1);
   count(bin_of(kHeld), +1);
   stored_[k] = kHeld;
+  ++held_stored_;
   return true;
 }
 
@@ -654,18 +662,13 @@ inline void LazyTrace::release(Index i, Real stored) noexcept {
     return;
   }
   const std::size_t k = static_cast<std::size_t>(pos);
+  --held_stored_;
   count(bin_of(kHeld), -1);
   count(bin_of(stored), +1);
   stored_[k] = stored;
   mark_[k] = accumulated_;
   note_mark(accumulated_);
   touched_[k] = step_;
-}
-
-inline bool LazyTrace::decay_is_local(Real factor) const noexcept {
-  if (factor == 0 || index_.empty() || steps_since_reset_ + 1 > kResetEvery) return false;
-  const Real scale = scale_ * factor;  // as decay() computes it
-  return !(scale < kLowestScale || scale > 1 / kLowestScale);
 }
 
 inline bool LazyTrace::evicts_only_below(Real floor) const noexcept {
@@ -1007,6 +1010,7 @@ template <class L>
   slot_[i] = static_cast<std::int32_t>(position);
   index_[position] = i;
   stored_[position] = staged_value_[k];
+  if (staged_value_[k] == kHeld) ++held_stored_;
   mark_[position] = accumulated_;  // settle() notes the mark once for all its insertions
   touched_[position] = step_;
 }
