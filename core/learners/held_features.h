@@ -12,14 +12,23 @@
 //    entries that enter or leave, so that vᵀφ, wᵀφ, vᵀφ' and the changes of eᵀw and Σ stored²
 //    (traced_weights.h) need no pass over φ.
 // P moves to the next vector position by position (a tile coder keeps each tiling's tile at its
-// position), so only positions whose index or value differ are visited.
+// position), so only positions whose index or value differ are visited (an index that moves to
+// another position leaves there and enters here).
 // What can be held: an accumulating trace, values > 0, no index twice, stored values >= 0 and
-// c_t > 0. Then every held stored value is at least x_min·c_t/scale_t, and settle() is used only
-// when its evictions stay below that floor (LazyTrace::evicts_only_below). Anything else, and
-// every read from outside the step, first releases all (release_all): the learner then takes its
-// ordinary path with exact weights and trace, and holds again at its next step.
+// c_t > 0. Then every held stored value is at least x_min·c_t/scale_t, the floor that decides
+// whether the step is exact with P held:
+//  - the cap: settle() is used only when its evictions stay below the floor's bin
+//    (LazyTrace::evicts_only_below); the held entries sit in the top bin meanwhile;
+//  - the threshold: an entry of P is never dead while the floor after the decay is above it
+//    (survives_decay); entries that just entered are checked one by one at the next add();
+//  - the trace's renormalisation by a power of two keeps them held (shifted()); its other
+//    global operations (a reset of S, a flush) and eᵀw's exact refresh do not.
+// Anything else, and every read from outside the step, first releases all (release_all): the
+// learner then takes its ordinary path with exact weights and trace, and holds again at its
+// next step.
 // Numbers agree with the ordinary path to rounding, not to the bit (sums in double, in another
-// order); tests/core/held_features_test.cpp compares both with a plain implementation.
+// order): tests/core/learners_reference_test.cpp (GTDLambdaHeld, double, 1e-9) and
+// tests/core_f32/held_features_test.cpp (float) compare them with a plain implementation.
 #pragma once
 
 #include <cstdint>
