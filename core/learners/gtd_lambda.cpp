@@ -67,18 +67,15 @@ Real GTDLambda::held_update(const SparseVector& phi, const SparseVector& phi_nex
   held_.add(vw_, t.rho * t.interest);
   const Real v_phi = static_cast<Real>(held_.theta_dot());
   const Real w_phi = static_cast<Real>(held_.w_dot());
-  // φ' can be held (the cap changes nothing to that), and the cap evicts none of φ's entries;
-  // else everything is released before the trace settles.
-  bool moving = bootstrap && held_.next_is_holdable(vw_, phi_next);
-  if (!held_.settle_is_safe(vw_) || (bootstrap && !moving)) {
-    release();
-    moving = false;
-  }
-  vw_.begin_settle();  // vᵀφ' is read while the evicted entries' lines arrive
-  const Real v_next = !bootstrap ? Real(0)
-                      : moving   ? static_cast<Real>(held_.theta_dot_next(vw_, phi_next))
-                                 : vw_.dot(phi_next, 1, 0);
+  if (!held_.settle_is_safe(vw_)) release();  // the cap may reach φ's entries
+  vw_.begin_settle();
+  // While the evicted entries' lines arrive: whether φ' can be held (the cap changes nothing to
+  // that), and vᵀφ' from the positions that differ.
+  double theta_next = 0;
+  bool moving = bootstrap && !held_.empty() && held_.next_is_holdable(vw_, phi_next, theta_next);
   vw_.finish_settle();
+  if (bootstrap && !moving) release();
+  const Real v_next = !bootstrap ? Real(0) : moving ? static_cast<Real>(theta_next) : vw_.dot(phi_next, 1, 0);
   const Real delta = t.reward + (1 - t.gamma_next) * t.z + t.gamma_next * v_next - v_phi;
   const Real ew = vw_.trace_dot_w();
   vw_.update(delta);  // no refresh in this step (update() checked)

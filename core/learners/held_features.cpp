@@ -40,7 +40,8 @@ void HeldFeatures::restart() noexcept {
 bool HeldFeatures::hold(TracedWeights& tw, const SparseVector& phi) {
   if (tw.e_.kind() != TraceKind::accumulating) return false;
   prepare(tw, phi);
-  if (!next_is_holdable(tw, phi)) {
+  double theta_phi;  // not needed: move() sums it
+  if (!next_is_holdable(tw, phi, theta_phi)) {
     release_all(tw);
     return false;
   }
@@ -66,8 +67,8 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
   for (std::size_t k = common; k < std::max(n, m); ++k) changed[count++] = static_cast<std::uint32_t>(k);
   changed_count_ = count;
   next_size_ = m;
-  // What next_is_holdable(), theta_dot_next() and move() read: the v, w and trace slots of the
-  // entries that enter (cache misses, overlapped with the step's work) and of those that leave.
+  // What next_is_holdable() and move() read: the v, w and trace slots of the entries that
+  // enter (cache misses, overlapped with the step's work) and of those that leave.
   const Real* theta = tw.theta_.data();
   const Real* w = tw.with_correction_ ? tw.w_.data() : nullptr;
   for (std::size_t c = 0; c < count; ++c) {
@@ -85,22 +86,32 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
   }
 }
 
-bool HeldFeatures::next_is_holdable(const TracedWeights& tw, const SparseVector& next) {
+bool HeldFeatures::next_is_holdable(const TracedWeights& tw, const SparseVector& next, double& theta_next) {
   if (next.size() != next_size_) return false;
+  double sum = sums_.theta_p;
   for (std::size_t c = 0; c < changed_count_; ++c) {
     const std::uint32_t k = changed_[c];
+    if (k < size_) sum -= x_[k] * theta_of(tw, k);
     source_[c] = -1;
     if (k >= next_size_) continue;
     const Real x = next.value(k);
     if (!(x > 0) || !std::isfinite(x)) return false;
     const Index i = next.index(k);
-    if (tw.e_.holdable(i) >= 0) continue;
-    // Held already (or staged with this step's held entries): fine when it is held at a
-    // position that leaves, which releases it before it enters here; else i would be in
-    // next twice.
-    source_[c] = leaving_position(i);
-    if (source_[c] < 0) return false;
+    double pending;
+    double theta;
+    if (tw.e_.holdable(i, pending) >= 0) {
+      theta = tw.theta_[i] + static_cast<Real>(tw.alpha_theta_ * pending);  // as TracedWeights::theta_at()
+    } else {
+      // Held already (or staged with this step's held entries): fine when it is held at a
+      // position that leaves, which releases it before it enters here; else i would be in
+      // next twice.
+      source_[c] = leaving_position(i);
+      if (source_[c] < 0) return false;
+      theta = theta_of(tw, static_cast<std::size_t>(source_[c]));
+    }
+    sum += static_cast<double>(x) * theta;
   }
+  theta_next = sum;
   return true;
 }
 
@@ -171,20 +182,6 @@ double HeldFeatures::theta_of(const TracedWeights& tw, std::size_t k) const {
   const double x = x_[k];
   const double along_e = entry.base * (tw.e_.sum() - entry.s_mark) + x * (g_ - entry.g_mark);
   return tw.theta_[index_[k]] + static_cast<Real>(tw.alpha_theta_ * along_e - x * (c_ - entry.c_mark));
-}
-
-double HeldFeatures::theta_dot_next(const TracedWeights& tw, const SparseVector& next) const {
-  double sum = sums_.theta_p;
-  for (std::size_t c = 0; c < changed_count_; ++c) {
-    const std::uint32_t k = changed_[c];
-    if (k < size_) sum -= x_[k] * theta_of(tw, k);
-    if (k < next_size_) {
-      const std::int32_t from = source_[c];  // held at a leaving position: its v from there
-      const double theta = from >= 0 ? theta_of(tw, static_cast<std::size_t>(from)) : tw.theta_at(next.index(k));
-      sum += static_cast<double>(next.value(k)) * theta;
-    }
-  }
-  return sum;
 }
 
 void HeldFeatures::updated(TracedWeights& tw, Real delta) {

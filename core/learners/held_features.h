@@ -67,8 +67,9 @@ class HeldFeatures {
   bool settle_is_safe(const TracedWeights& tw) const noexcept;  // the cap evicts none of P's entries
   double theta_dot() const noexcept { return sums_.theta_p; }  // vᵀP (v as the learner's true weights)
   double w_dot() const noexcept { return sums_.w_p; }          // wᵀP
-  bool next_is_holdable(const TracedWeights& tw, const SparseVector& next);  // prepare()'s next can be held (before or after settle())
-  double theta_dot_next(const TracedWeights& tw, const SparseVector& next) const;  // vᵀnext, reading only the positions that differ
+  // Whether prepare()'s next can be held (the same before, during or after settle()), and if
+  // so vᵀnext into theta_next, reading only the positions that differ: one pass for both.
+  bool next_is_holdable(const TracedWeights& tw, const SparseVector& next, double& theta_next);
   void updated(TracedWeights& tw, Real delta);  // after tw.update(δ): the sums follow v += α_v δ e, w += α_w δ e
   void correct_w(TracedWeights& tw, double amount);  // w −= amount·P
   bool move(TracedWeights& tw, const SparseVector& next);  // P becomes prepare()'s next; false when it could not (all released)

@@ -192,6 +192,7 @@ class LazyTrace {
   // floor, accumulate() and the calls below may be used; every other reader needs them released.
   static constexpr Real kHeld = std::numeric_limits<Real>::infinity();
   Real holdable(Index i) const noexcept;     // i's stored value (0 when absent) if hold() may take it, else NaN (held, staged)
+  Real holdable(Index i, double& pending) const noexcept;  // the same, and pending(i) when holdable, in one look-up
   template <class L>
   bool hold(Index i, L& listener);           // stored i: flushed, then held (true); absent i: held unborn (false), staged later by stage_held
   void stage_held(Index i);                  // absent i joins this step's new entries as held (after decay, before settle)
@@ -631,6 +632,18 @@ inline Real LazyTrace::holdable(Index i) const noexcept {
   if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();  // staged in this step
   const Real s = stored_[static_cast<std::size_t>(pos)];
   return s == kHeld ? std::numeric_limits<Real>::quiet_NaN() : s;
+}
+
+inline Real LazyTrace::holdable(Index i, double& pending) const noexcept {
+  pending = 0;
+  const std::int32_t pos = slot_[i];
+  if (pos == kAbsent) return 0;
+  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();
+  const std::size_t k = static_cast<std::size_t>(pos);
+  const Real s = stored_[k];
+  if (s == kHeld) return std::numeric_limits<Real>::quiet_NaN();
+  pending = static_cast<double>(s) * (accumulated_ - mark_[k]);
+  return s;
 }
 
 template <class L>
