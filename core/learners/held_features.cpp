@@ -79,9 +79,7 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
       if (w) prefetch_for_read(w + idx[k]);
     }
     if (k < n) {
-      prefetch_for_read(theta + held[k]);
       tw.e_.prefetch(held[k]);
-      if (w) prefetch_for_read(w + held[k]);
     }
   }
 }
