@@ -77,19 +77,7 @@ struct Stream {
     phi.copy_from(phi_next);
     advance();
   }
-  Transition transition() {
-    Transition t;
-    const double rhos[] = {0.5, 1, 1, 2};
-    t.rho = rng.bernoulli(0.03) ? 0.0 : rhos[rng.below(4)];
-    t.interest = rng.bernoulli(0.8) ? 1.0 : 0.5;
-    t.gamma = 0.95;
-    t.lambda = rng.bernoulli(0.5) ? 0.9 : 0.6;
-    t.reward = rng.normal(0, 1);
-    t.z = rng.normal(0, 3);
-    t.gamma_next = rng.bernoulli(0.03) ? 0.0 : 0.95;
-    t.lambda_next = rng.bernoulli(0.5) ? 0.9 : 0.6;
-    return t;
-  }
+  Transition transition() { return test::random_transition(rng, 0.03); }
 };
 
 TEST(LearnersAgainstReference, TDLambda) {

@@ -68,6 +68,22 @@ struct ReferenceGTD {
   }
 };
 
+// Random step scalars: ρ ∈ {0.5, 1, 2} (0 with probability cut: a cut of the trace), I ∈ {1, 0.5},
+// γ = 0.95, λ ∈ {0.9, 0.6}, r ~ N(0, 1), z ~ N(0, 3), γ' = 0 (a termination) with probability cut.
+inline Transition random_transition(Rng& rng, double cut) {
+  Transition t;
+  const Real rhos[] = {0.5, 1, 1, 2};
+  t.rho = rng.bernoulli(cut) ? Real(0) : rhos[rng.below(4)];
+  t.interest = rng.bernoulli(0.8) ? Real(1) : Real(0.5);
+  t.gamma = Real(0.95);
+  t.lambda = rng.bernoulli(0.5) ? Real(0.9) : Real(0.6);
+  t.reward = static_cast<Real>(rng.normal(0, 1));
+  t.z = static_cast<Real>(rng.normal(0, 3));
+  t.gamma_next = rng.bernoulli(cut) ? Real(0) : Real(0.95);
+  t.lambda_next = rng.bernoulli(0.5) ? Real(0.9) : Real(0.6);
+  return t;
+}
+
 // Features as a tile coder gives them: each of 10 positions keeps its index until a random walk
 // replaces it (one in five per step), values > 0, so that GTD(λ) holds φ on most steps. Now and
 // then an index twice or a negative value, which it cannot hold, and ρ = 0 cuts and
@@ -110,19 +126,7 @@ struct PositionalStream {
     phi.copy_from(phi_next);
     advance();
   }
-  Transition transition() {
-    Transition t;
-    const Real rhos[] = {0.5, 1, 1, 2};
-    t.rho = rng.bernoulli(0.02) ? Real(0) : rhos[rng.below(4)];
-    t.interest = rng.bernoulli(0.8) ? Real(1) : Real(0.5);
-    t.gamma = Real(0.95);
-    t.lambda = rng.bernoulli(0.5) ? Real(0.9) : Real(0.6);
-    t.reward = static_cast<Real>(rng.normal(0, 1));
-    t.z = static_cast<Real>(rng.normal(0, 3));
-    t.gamma_next = rng.bernoulli(0.02) ? Real(0) : Real(0.95);
-    t.lambda_next = rng.bernoulli(0.5) ? Real(0.9) : Real(0.6);
-    return t;
-  }
+  Transition transition() { return random_transition(rng, 0.02); }
 };
 
 struct HeldCase {
