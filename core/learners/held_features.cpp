@@ -68,7 +68,8 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
   changed_count_ = count;
   next_size_ = m;
   // What next_is_holdable() and move() read: the v, w and trace slots of the entries that
-  // enter (cache misses, overlapped with the step's work) and of those that leave.
+  // enter (cache misses, overlapped with the step's work), and the slots of those that leave
+  // (their v and w are still in cache: they were read when they entered, a few steps ago).
   const Real* theta = tw.theta_.data();
   const Real* w = tw.with_correction_ ? tw.w_.data() : nullptr;
   for (std::size_t c = 0; c < count; ++c) {
@@ -78,9 +79,7 @@ void HeldFeatures::prepare(const TracedWeights& tw, const SparseVector& next) {
       tw.e_.prefetch(idx[k]);
       if (w) prefetch_for_read(w + idx[k]);
     }
-    if (k < n) {
-      tw.e_.prefetch(held[k]);
-    }
+    if (k < n) tw.e_.prefetch(held[k]);
   }
 }
 
