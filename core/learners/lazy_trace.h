@@ -401,7 +401,9 @@ class LazyTrace {
   bool uniform_marks_ = true;
   double uniform_mark_ = 0;
   bool settling_over_cap_ = false;      // between begin_settle and finish_settle: the cap evicts doomed_
-  std::size_t held_stored_ = 0;         // held entries in the packed arrays (derived, not saved: none when saved)
+  // Held entries in the packed arrays (derived, not saved: none when saved). A genuine +∞ value
+  // counts as one too; under a shift it behaves as one (∞·2^p = ∞, its bin unchanged).
+  std::size_t held_stored_ = 0;
   void set_uniform_marks(double mark) noexcept {
     uniform_marks_ = true;
     uniform_mark_ = mark;

@@ -472,5 +472,83 @@ TEST(LazyTrace, RenormalisesAZeroEntryByFlushingFirst) {
   EXPECT_EQ(run.applied[3], 0.0);
 }
 
+// Held entries (core/learners/held_features.h): they count for the cap but the cap never
+// evicts them, the trace refuses a settle that could, and they come back with their value.
+TEST(LazyTrace, HeldEntriesCountForTheCapButAreNeverEvicted) {
+  TraceParams p;
+  p.cap = 3;
+  LazyTrace e(10, p);
+  e.decay(1);
+  e.add(1, 4);
+  e.add(2, 3);
+  e.add(3, 2);
+  e.settle();
+  NoTraceListener l;
+  EXPECT_TRUE(e.hold(3, l));  // stored: held from here
+  EXPECT_TRUE(std::isnan(e.holdable(3)));
+  EXPECT_EQ(e.holdable(2), 3);
+  e.decay(0.5);
+  e.add(4, 0.75);  // stored 1.5: below every other value but the held one's
+  EXPECT_FALSE(e.evicts_only_below(0.9));  // the held entry could be as small as 0.9: the one victim could be it
+  EXPECT_TRUE(e.evicts_only_below(5));     // two entries below 5 stand before it
+  e.settle();
+  EXPECT_EQ(e.size(), 3u);
+  EXPECT_EQ(e.evictions(), 1u);
+  EXPECT_EQ(e.holdable(4), 0);  // the smallest of the others went
+  e.release(3, 2);
+  EXPECT_EQ(e.value_at(3), 1);  // 0.5 · 2
+  EXPECT_EQ(e.value_at(1), 2);
+}
+
+TEST(LazyTrace, AbsentHeldEntryIsStagedThenReleasedWithItsValue) {
+  TraceParams p;
+  p.cap = 10;
+  LazyTrace e(10, p);
+  e.decay(1);
+  e.add(1, 1);
+  e.settle();
+  NoTraceListener l;
+  EXPECT_FALSE(e.hold(5, l));  // absent: held unborn
+  EXPECT_TRUE(std::isnan(e.holdable(5)));
+  e.decay(0.5);
+  e.stage_held(5);
+  e.settle();
+  EXPECT_EQ(e.size(), 2u);
+  e.release(5, 0.25);
+  EXPECT_EQ(e.value_at(5), 0.125);
+  EXPECT_FALSE(e.hold(6, l));
+  e.release(6, 0);  // never staged: absent again
+  EXPECT_EQ(e.holdable(6), 0);
+  EXPECT_EQ(e.size(), 2u);
+}
+
+TEST(LazyTrace, HeldShiftSaysWhatTheNextDecayDoesToHeldEntries) {
+  static_assert(sizeof(Real) == 8, "renormalises at 2^-12 in the double build");
+  TraceParams p;
+  p.cap = 10;
+  LazyTrace e(10, p);
+  EXPECT_EQ(e.held_shift(0.5), 0);  // empty: decay restarts the scale and S
+  e.decay(1);
+  e.add(1, 1);
+  e.add(2, 1);
+  e.settle();
+  NoTraceListener l;
+  e.hold(1, l);
+  EXPECT_EQ(e.held_shift(0.5), 1);        // only scales
+  EXPECT_EQ(e.held_shift(0), 0);          // clears
+  EXPECT_EQ(e.held_shift(0x1p-13), 0x1p-13);  // renormalises by a power of two, keeping entry 1 held
+  e.decay(1);
+  e.add(3, 1e300);  // in the double build's top bin, beside the held entry: a shift would move it alone
+  e.settle();
+  EXPECT_EQ(e.held_shift(0x1p-13), 0);
+  LazyTrace only_held(10, p);
+  only_held.decay(1);
+  only_held.add(1, 1);
+  only_held.settle();
+  only_held.hold(1, l);
+  EXPECT_EQ(only_held.held_shift(0x1p-13), 0);  // nothing but held entries: the trace cannot place the shift
+  EXPECT_EQ(only_held.held_shift(0.5), 1);
+}
+
 }  // namespace
 }  // namespace horde
