@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "core/check.h"
@@ -472,17 +474,21 @@ TEST(LazyTrace, RenormalisesAZeroEntryByFlushingFirst) {
   EXPECT_EQ(run.applied[3], 0.0);
 }
 
+// A trace over 10 weights with this cap after one step that added these (index, value) pairs.
+LazyTrace one_step_trace(std::size_t cap, std::initializer_list<std::pair<Index, Real>> adds) {
+  TraceParams p;
+  p.cap = cap;
+  LazyTrace e(10, p);
+  e.decay(1);
+  for (const auto& [i, value] : adds) e.add(i, value);
+  e.settle();
+  return e;
+}
+
 // Held entries (core/learners/held_features.h): they count for the cap but the cap never
 // evicts them, the trace refuses a settle that could, and they come back with their value.
 TEST(LazyTrace, HeldEntriesCountForTheCapButAreNeverEvicted) {
-  TraceParams p;
-  p.cap = 3;
-  LazyTrace e(10, p);
-  e.decay(1);
-  e.add(1, 4);
-  e.add(2, 3);
-  e.add(3, 2);
-  e.settle();
+  LazyTrace e = one_step_trace(3, {{1, 4}, {2, 3}, {3, 2}});
   NoTraceListener l;
   EXPECT_TRUE(e.hold(3, l));  // stored: held from here
   EXPECT_TRUE(std::isnan(e.holdable(3)));
@@ -501,12 +507,7 @@ TEST(LazyTrace, HeldEntriesCountForTheCapButAreNeverEvicted) {
 }
 
 TEST(LazyTrace, AbsentHeldEntryIsStagedThenReleasedWithItsValue) {
-  TraceParams p;
-  p.cap = 10;
-  LazyTrace e(10, p);
-  e.decay(1);
-  e.add(1, 1);
-  e.settle();
+  LazyTrace e = one_step_trace(10, {{1, 1}});
   NoTraceListener l;
   EXPECT_FALSE(e.hold(5, l));  // absent: held unborn
   EXPECT_TRUE(std::isnan(e.holdable(5)));
@@ -526,25 +527,18 @@ TEST(LazyTrace, HeldShiftSaysWhatTheNextDecayDoesToHeldEntries) {
   static_assert(sizeof(Real) == 8, "renormalises at 2^-12 in the double build");
   TraceParams p;
   p.cap = 10;
-  LazyTrace e(10, p);
-  EXPECT_EQ(e.held_shift(0.5), 0);  // empty: decay restarts the scale and S
-  e.decay(1);
-  e.add(1, 1);
-  e.add(2, 1);
-  e.settle();
+  EXPECT_EQ(LazyTrace(10, p).held_shift(0.5), 0);  // empty: decay restarts the scale and S
+  LazyTrace e = one_step_trace(10, {{1, 1}, {2, 1}});
   NoTraceListener l;
   e.hold(1, l);
-  EXPECT_EQ(e.held_shift(0.5), 1);        // only scales
-  EXPECT_EQ(e.held_shift(0), 0);          // clears
+  EXPECT_EQ(e.held_shift(0.5), 1);            // only scales
+  EXPECT_EQ(e.held_shift(0), 0);              // clears
   EXPECT_EQ(e.held_shift(0x1p-13), 0x1p-13);  // renormalises by a power of two, keeping entry 1 held
   e.decay(1);
   e.add(3, 1e300);  // in the double build's top bin, beside the held entry: a shift would move it alone
   e.settle();
   EXPECT_EQ(e.held_shift(0x1p-13), 0);
-  LazyTrace only_held(10, p);
-  only_held.decay(1);
-  only_held.add(1, 1);
-  only_held.settle();
+  LazyTrace only_held = one_step_trace(10, {{1, 1}});
   only_held.hold(1, l);
   EXPECT_EQ(only_held.held_shift(0x1p-13), 0);  // nothing but held entries: the trace cannot place the shift
   EXPECT_EQ(only_held.held_shift(0.5), 1);
