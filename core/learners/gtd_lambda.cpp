@@ -46,9 +46,9 @@ Real GTDLambda::update(const SparseVector& phi, const SparseVector& phi_next, co
   // that leaves every held entry above the threshold, no exact refresh of eᵀw in this step, and
   // φ holdable (held_features.h).
   const Real c = t.rho * t.interest, decay = t.rho * t.gamma * t.lambda;
-  if (c > 0 && vw_.trace().held_shift(decay) != 0 && held_.survives_decay(vw_, decay) && !vw_.refresh_due() &&
-      (held_.matches(phi) || held_.hold(vw_, phi))) {
-    const Real shift = vw_.trace().held_shift(decay);  // again: holding φ may have changed the trace's bins
+  Real shift = vw_.trace().held_shift(decay);
+  if (c > 0 && shift != 0 && held_.survives_decay(vw_, decay) && !vw_.refresh_due()) {
+    if (!held_.matches(phi)) shift = held_.hold(vw_, phi) ? vw_.trace().held_shift(decay) : Real(0);  // holding moves bins
     if (shift != 0) return held_update(phi, phi_next, t, bootstrap, shift);
   }
   release();

@@ -22,7 +22,7 @@ void HeldFeatures::reserve(std::size_t n) {
   x_.resize(n, Real(0));
   entry_.resize(n);
   changed_.resize(n + 16);  // changed_positions() stores whole chunks
-  source_.resize(n + 16);
+  source_.resize(n);
   entered_.reserve(n);
 }
 
@@ -174,11 +174,17 @@ bool HeldFeatures::settle_is_safe(const TracedWeights& tw) const noexcept {
   return tw.e_.evicts_only_below(static_cast<Real>(floor_ * (1 - 0x1p-20)));
 }
 
-double HeldFeatures::theta_of(const TracedWeights& tw, std::size_t k) const {
+double HeldFeatures::along_e(const TracedWeights& tw, std::size_t k) const noexcept {
   const Entry& entry = entry_[k];
-  const double x = x_[k];
-  const double along_e = entry.base * (tw.e_.sum() - entry.s_mark) + x * (g_ - entry.g_mark);
-  return tw.theta_[index_[k]] + static_cast<Real>(tw.alpha_theta_ * along_e - x * (c_ - entry.c_mark));
+  return entry.base * (tw.e_.sum() - entry.s_mark) + x_[k] * (g_ - entry.g_mark);
+}
+
+Real HeldFeatures::theta_change(const TracedWeights& tw, std::size_t k, double along) const noexcept {
+  return static_cast<Real>(tw.alpha_theta_ * along - x_[k] * (c_ - entry_[k].c_mark));
+}
+
+double HeldFeatures::theta_of(const TracedWeights& tw, std::size_t k) const {
+  return tw.theta_[index_[k]] + theta_change(tw, k, along_e(tw, k));
 }
 
 void HeldFeatures::updated(TracedWeights& tw, Real delta) {
@@ -236,12 +242,10 @@ void HeldFeatures::recount_x_min() noexcept {
 void HeldFeatures::bring_up_to_date(TracedWeights& tw, std::size_t k) {
   Entry& entry = entry_[k];
   const Index i = index_[k];
-  const double x = x_[k];
-  const double sum = tw.e_.sum();
-  const double along_e = entry.base * (sum - entry.s_mark) + x * (g_ - entry.g_mark);
-  tw.theta_[i] += static_cast<Real>(tw.alpha_theta_ * along_e - x * (c_ - entry.c_mark));
-  if (tw.with_correction_) tw.w_[i] += static_cast<Real>(tw.alpha_w_ * along_e - x * (d_ - entry.d_mark));
-  entry.s_mark = sum;
+  const double along = along_e(tw, k);
+  tw.theta_[i] += theta_change(tw, k, along);
+  if (tw.with_correction_) tw.w_[i] += static_cast<Real>(tw.alpha_w_ * along - x_[k] * (d_ - entry.d_mark));
+  entry.s_mark = tw.e_.sum();
   entry.g_mark = g_;
   entry.c_mark = c_;
   entry.d_mark = d_;
@@ -254,12 +258,8 @@ void HeldFeatures::leave(TracedWeights& tw, std::size_t k, Sums& sums) {
   const double x = x_[k];
   const double stored = entry.base + x * h_;
   entry.fresh = false;
-  if (entry.unborn) {
-    entry.unborn = false;  // never staged: H has not moved since it entered, so stored is 0
-    tw.e_.release(i, 0);
-  } else {
-    tw.e_.release(i, static_cast<Real>(stored));
-  }
+  entry.unborn = false;  // if it was, H has not moved since it entered: stored is 0, and it is absent again
+  tw.e_.release(i, static_cast<Real>(stored));
   sums.theta_p -= x * tw.theta_[i];
   if (tw.with_correction_) sums.w_p -= x * tw.w_[i];
   sums.xs -= x * stored;

@@ -104,6 +104,8 @@ class HeldFeatures {
   // Vacant position k holds (i, x), its terms added to sums; false if i cannot be held.
   bool enter(TracedWeights& tw, std::size_t k, Index i, Real x, Sums& sums);
   void bring_up_to_date(TracedWeights& tw, std::size_t k);       // v, w of position k exact, its marks now
+  double along_e(const TracedWeights& tw, std::size_t k) const noexcept;  // k's pending update along e: base·(S − S_k) + x·(G − G_k)
+  Real theta_change(const TracedWeights& tw, std::size_t k, double along) const noexcept;  // what v_k lags by, given along_e()
   double theta_of(const TracedWeights& tw, std::size_t k) const; // v of held position k, exact, without writing
   std::int32_t leaving_position(Index i) const noexcept;         // a position that holds i and leaves in the move, or -1
   void restart() noexcept;                                       // the sums and scalars of an empty P

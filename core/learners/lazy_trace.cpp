@@ -101,7 +101,7 @@ bool LazyTrace::shift_bins(Real scale, int& low, int& high, int& p) const noexce
 Real LazyTrace::held_shift(Real factor) const noexcept {
   if (factor == 0 || index_.empty()) return 0;
   const Real scale = scale_ * factor;  // as decay() computes it
-  if (scale < kLowestScale || scale > 1 / kLowestScale) {
+  if (needs_renormalising(scale)) {
     int low, high, p;
     return shift_bins(scale, low, high, p) ? std::ldexp(Real(1), p) : Real(0);
   }

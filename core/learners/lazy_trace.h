@@ -229,6 +229,7 @@ class LazyTrace {
   static constexpr std::uint64_t kResetEvery = 4096; // steps between resets of S (bounds its growth)
   // Renormalise when scale leaves [kLowestScale, 1 / kLowestScale] (see the top of this file).
   static constexpr Real kLowestScale = sizeof(Real) == 4 ? Real(0x1p-24) : Real(0x1p-12);
+  static bool needs_renormalising(Real scale) noexcept { return scale < kLowestScale || scale > 1 / kLowestScale; }
 
   struct Candidate {      // an entry of the cut bin
     Real magnitude;       // |stored|
@@ -612,7 +613,7 @@ void LazyTrace::decay(Real factor, L& listener) {
     return;
   }
   scale_ *= factor;
-  if (scale_ < kLowestScale || scale_ > 1 / kLowestScale) {
+  if (needs_renormalising(scale_)) {
     if (const Real by = shift_storage(); by != 0) {  // the usual case: exact, no flush
       listener.rescaled(by);
     } else {
@@ -629,18 +630,15 @@ void LazyTrace::decay(Real factor, L& listener) {
 }
 
 inline Real LazyTrace::holdable(Index i) const noexcept {
-  const std::int32_t pos = slot_[i];
-  if (pos == kAbsent) return 0;
-  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();  // staged in this step
-  const Real s = stored_[static_cast<std::size_t>(pos)];
-  return s == kHeld ? std::numeric_limits<Real>::quiet_NaN() : s;
+  double pending;
+  return holdable(i, pending);
 }
 
 inline Real LazyTrace::holdable(Index i, double& pending) const noexcept {
   pending = 0;
   const std::int32_t pos = slot_[i];
   if (pos == kAbsent) return 0;
-  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();
+  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();  // staged in this step, or held unborn
   const std::size_t k = static_cast<std::size_t>(pos);
   const Real s = stored_[k];
   if (s == kHeld) return std::numeric_limits<Real>::quiet_NaN();
