@@ -65,10 +65,15 @@ DivergenceError::DivergenceError(std::string demon, std::string origin, std::uin
       step_(step) {}
 
 Horde::Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std::size_t threads)
-    : model_(model), env_(env), seed_(seed), pool_(threads), behaviour_rng_(Rng::stream(seed, "behaviour")) {
+    : Horde(model, seed, threads) {
   if (env.num_actions() != model.actions())
     throw std::invalid_argument("Horde: the model was compiled for " + std::to_string(model.actions()) +
                                 " actions, the environment has " + std::to_string(env.num_actions()));
+  env_ = &env;
+}
+
+Horde::Horde(const HordeModel& model, std::uint64_t seed, std::size_t threads)
+    : model_(model), env_(nullptr), seed_(seed), pool_(threads), behaviour_rng_(Rng::stream(seed, "behaviour")) {
   const Index A = static_cast<Index>(model.actions());
   signals_.assign(model.signal_names().size(), 0);
   for (std::size_t s = 0; s < model.derived_signals().size(); ++s)
@@ -284,13 +289,31 @@ void Horde::begin_episode() {
 }
 
 void Horde::start() {
-  const TimeStep& ts = env_.reset(seed_);
+  if (!env_) throw std::logic_error("Horde::start: this Horde is driven from outside; call begin(first)");
+  const TimeStep& ts = env_->reset(seed_);
+  steps_ = episodes_ = episode_steps_ = 0;
+  begin(ts);
+}
+
+void Horde::open_episode(const TimeStep& first) {
   begin_episode();
-  observe(ts, signals_);
+  observe(first, signals_);
   encode(signals_, features_);
+}
+
+void Horde::check_observation(const TimeStep& ts) const {
+  if (env_ == nullptr && ts.observation.size() != model_.environment_signals())
+    throw std::invalid_argument("Horde: a time step of " + std::to_string(ts.observation.size()) +
+                                " signals, the model was compiled for " + std::to_string(model_.environment_signals()));
+}
+
+void Horde::begin(const TimeStep& first) {
+  check_observation(first);
+  if (!first.first()) throw std::logic_error("Horde::begin: the time step does not start an episode");
+  open_episode(first);
   evaluate_policies(signals_, features_, probs_);
   choose_action();
-  steps_ = episodes_ = episode_steps_ = 0;
+  episode_steps_ = 0;
   episode_ended_ = false;
   started_ = true;
 }
@@ -387,9 +410,7 @@ void Horde::check_finite() {
   }
 }
 
-void Horde::step() {
-  if (!started_) throw std::logic_error("Horde::step before start()");
-  const TimeStep& ts = env_.step(action_);
+void Horde::transition(const TimeStep& ts) {
   observe(ts, next_signals_);
   encode(next_signals_, next_features_);
   if (needs_next_policies_) evaluate_policies(next_signals_, next_features_, next_probs_);
@@ -407,11 +428,24 @@ void Horde::step() {
     arrived_ = signals_;
     ++episodes_;
     episode_steps_ = 0;
-    const TimeStep& first = env_.reset();
-    begin_episode();
-    observe(first, signals_);
-    encode(signals_, features_);
   }
+}
+
+void Horde::step() {
+  if (!started_) throw std::logic_error("Horde::step before start()");
+  if (!env_) throw std::logic_error("Horde::step: this Horde is driven from outside; call step(time_step)");
+  transition(env_->step(action_));
+  if (episode_ended_) open_episode(env_->reset());
+  evaluate_policies(signals_, features_, probs_);
+  choose_action();
+}
+
+void Horde::step(const TimeStep& ts) {
+  check_observation(ts);
+  if (!in_episode()) throw std::logic_error("Horde::step(time_step) outside an episode: call begin(first) first");
+  if (ts.first()) throw std::logic_error("Horde::step(time_step): a first time step opens an episode: call begin()");
+  transition(ts);
+  if (episode_ended_) return;
   evaluate_policies(signals_, features_, probs_);
   choose_action();
 }
@@ -497,7 +531,7 @@ void Horde::fields(Self& self, Archive& a) {
   a.io(self.episode_steps_);
   a.io(self.episode_ended_);
   a.io(self.started_);
-  a.object(self.env_);
+  if (self.env_) a.object(*self.env_);
 }
 
 void Horde::save(StateWriter& out) const {

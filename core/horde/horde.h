@@ -44,6 +44,10 @@ class Horde {
  public:
   // model must outlive the Horde; env is stepped by it. seed names every random stream.
   Horde(const HordeModel& model, Environment& env, std::uint64_t seed, std::size_t threads = 1);
+  // A Horde driven from outside (several agents of one game, a Python simulator): no
+  // environment of its own; the caller hands it every time step through begin() and step(ts).
+  // The time steps' observations follow the signal table the model was compiled against.
+  Horde(const HordeModel& model, std::uint64_t seed, std::size_t threads = 1);
   ~Horde();
 
   void set_action_source(ActionSource* source) noexcept { action_source_ = source; }  // null: the behaviour
@@ -56,6 +60,14 @@ class Horde {
   bool monitors_rupee() const noexcept { return !rupees_.empty(); }
   void start();  // resets the environment (seeded), computes S_0 and chooses A_0
   void step();   // one transition S_t, A_t -> S_{t+1} and every demon's update
+
+  // Driven from outside. begin(first) opens an episode at a first time step (traces cleared,
+  // S_0 computed, A_0 chosen); step(ts) learns from the transition S_t, A_t -> ts and, unless
+  // ts ends the episode, chooses A_{t+1}. After a last step the Horde waits for the next
+  // begin(). The self-driven step() is exactly step(env.step(action())) plus begin(env.reset()).
+  void begin(const TimeStep& first);
+  void step(const TimeStep& ts);
+  bool in_episode() const noexcept { return started_ && !episode_ended_; }  // step(ts) may be called
 
   std::uint64_t steps() const noexcept { return steps_; }        // transitions so far
   std::uint64_t episodes() const noexcept { return episodes_; }  // episodes finished
@@ -97,6 +109,9 @@ class Horde {
   void evaluate_policies(const std::vector<double>& signals, const std::vector<SparseVector>& features,
                          std::vector<Real>& probs);
   void learn(const TimeStep& ts);
+  void transition(const TimeStep& ts);      // S_{t+1} from ts, every demon's update, the counters
+  void open_episode(const TimeStep& first); // traces cleared, S_0 from first
+  void check_observation(const TimeStep& ts) const;  // external steps: the model's signal count
   void choose_action();
   void begin_episode();
   void check_finite();
@@ -106,7 +121,7 @@ class Horde {
   void update_rupee(Index demon);  // RUPEE of one demon after learn() (before traces are cleared)  // the demons' declared initial_weights (the model checked their sizes)
 
   const HordeModel& model_;
-  Environment& env_;
+  Environment* env_;  // null when driven from outside
   std::uint64_t seed_;
   ThreadPool pool_;
   ActionSource* action_source_ = nullptr;

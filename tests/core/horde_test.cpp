@@ -240,5 +240,51 @@ TEST(Horde, DivergenceNamesTheDemonAndWhereItWasDeclared) {
   }
 }
 
+// Driven from outside (one Horde per soccer agent): handed the time steps of an environment
+// it does not own, a Horde learns exactly what the self-driven one learns from the same
+// environment, bit for bit, episode boundaries included (begin() clears the traces as the
+// self-driven reset does).
+TEST(Horde, ExternalSteppingEqualsTheSelfDrivenStep) {
+  RandomWalk own_env, fed_env;
+  HordeModel model(random_walk_blueprint(), own_env.signals(), own_env.num_actions());
+  Horde self_driven(model, own_env, 7, 1), driven(model, 7, 1);
+  self_driven.start();
+  driven.begin(fed_env.reset(7));
+  std::uint64_t episodes = 0;
+  for (int t = 0; t < 500; ++t) {
+    ASSERT_EQ(driven.action(), self_driven.action()) << "step " << t;
+    const TimeStep& ts = fed_env.step(driven.action());
+    driven.step(ts);
+    self_driven.step();
+    for (Index d = 0; d < model.demons().size(); ++d) {
+      ASSERT_EQ(driven.report(d).prediction, self_driven.report(d).prediction) << "step " << t;
+      ASSERT_EQ(driven.report(d).delta, self_driven.report(d).delta) << "step " << t;
+    }
+    ASSERT_EQ(driven.in_episode(), !ts.last());
+    if (ts.last()) {
+      ++episodes;
+      driven.begin(fed_env.reset());
+    }
+  }
+  EXPECT_GT(episodes, 10u);  // the walk ends every few steps: many boundaries were crossed
+  EXPECT_EQ(driven.episodes(), self_driven.episodes());
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(driven.weight(0, i), self_driven.weight(0, i));
+}
+
+TEST(Horde, ExternalSteppingRefusesStepsOutsideAnEpisode) {
+  RandomWalk env;
+  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  Horde driven(model, 3, 1);
+  EXPECT_THROW(driven.step(env.reset(1)), std::logic_error);  // no begin() yet
+  EXPECT_THROW(driven.start(), std::logic_error);             // no environment of its own
+  const std::vector<double> two_signals = {1, 2};
+  TimeStep wrong;
+  wrong.observation = two_signals;
+  EXPECT_THROW(driven.begin(wrong), std::invalid_argument);  // the model has one signal
+  driven.begin(env.reset(1));
+  TimeStep first = env.reset();
+  EXPECT_THROW(driven.step(first), std::logic_error);  // a first step must go to begin()
+}
+
 }  // namespace
 }  // namespace horde
