@@ -53,20 +53,35 @@ ParamValue param_value(const Spec& s) {
   }
 }
 
+// Sets the entries of `map` into p; a nested map's entries as "key.inner" (record parameters).
+void set_params(Params& p, const Spec& map, const std::string& prefix) {
+  for (const auto& e : map.entries()) {
+    if (prefix.empty() && e.key == "type") continue;
+    if (e.value.is_map()) set_params(p, e.value, prefix + e.key + ".");
+    else p.set(prefix + e.key, param_value(e.value));
+  }
+}
+
 // The parameters of a `{type: ..., ...}` map (every key but `type`).
 Params params_of(const Spec& map) {
   Params p;
-  for (const auto& e : map.entries())
-    if (e.key != "type") p.set(e.key, param_value(e.value));
+  set_params(p, map, "");
   return p;
+}
+
+// The registered defaults of `specs` that p lacks (records: their fields', as "name.field").
+void fill_defaults(Params& p, const std::vector<ParamSpec>& specs, const std::string& prefix) {
+  for (const auto& spec : specs) {
+    if (spec.type == ParamSpec::Type::record) fill_defaults(p, spec.fields, prefix + spec.name + ".");
+    else if (!p.has(prefix + spec.name) && spec.fallback) p.set(prefix + spec.name, *spec.fallback);
+  }
 }
 
 // The same, with the registered defaults of parameters the map leaves out (a spec that has
 // not been validated yet, e.g. when the environment's signal names are needed for validation).
 Params params_of(const Spec& map, const std::vector<ParamSpec>& specs) {
   Params p = params_of(map);
-  for (const auto& spec : specs)
-    if (!p.has(spec.name) && spec.fallback) p.set(spec.name, *spec.fallback);
+  fill_defaults(p, specs, "");
   return p;
 }
 
@@ -85,11 +100,20 @@ class Compiler {
     const Spec* env_spec = config_.find("environment");
     out.environment = build_environment(*env_spec, KeyPath().key("environment"), diagnostics_);
     if (!out.environment) return out;
+    env_signals_ = &out.environment->signals();
     for (const auto& n : out.environment->signals().names()) add_name(n);
     add_name("reward");
     add_name("discount");
     first_derived_ = names_.size();
     if (const Spec* run = config_.find("run")) out.run = read_run_settings(*run);
+    const Spec* demons = config_.find("demons");
+    if (!demons || !demons->is_list() || demons->items().empty()) {
+      out.no_demons = true;
+      if (!out.environment->plays_without_demons())
+        diagnostics_.error(demons ? demons->location() : config_.location(), KeyPath().key("demons"),
+                           "no demons declared: at least one is needed (its behaviour policy chooses the actions)");
+      return out;
+    }
     declare_signals();
     declare_features();
     declare_policies();
@@ -199,12 +223,47 @@ class Compiler {
       return name;
     }
     try {
-      blueprint_.features.push_back({name, entry->build(params_of(spec), lookup(), names_.size())});
+      Params params = params_of(spec);
+      if (type == "tile_coder") params = with_signal_ranges(std::move(params));
+      blueprint_.features.push_back({name, entry->build(params, lookup(), names_.size())});
       shared_features_[key] = name;
     } catch (const std::exception& e) {
       diagnostics_.error(spec.location(), path, e.what());
     }
     return name;
+  }
+
+  // A tile coder's variables with the ranges they leave out taken from the environment's
+  // declaration, and its `signals` appended as variables (throws naming a signal without one).
+  Params with_signal_ranges(Params p) const {
+    std::vector<Params> variables = p.has("variables") ? p.records("variables") : std::vector<Params>{};
+    auto declared = [&](const std::string& signal) -> SignalRange {
+      const auto slot = env_signals_->find(signal);
+      const auto range = slot ? env_signals_->range(*slot) : std::nullopt;
+      if (!range)
+        throw std::invalid_argument("signal '" + signal + "' has no declared range: give its min and max" +
+                                    (slot ? "" : " (it is not an environment signal)"));
+      return *range;
+    };
+    for (Params& v : variables) {
+      if (v.has("min") && v.has("max")) continue;
+      const SignalRange r = declared(v.text("signal"));
+      if (!v.has("min")) v.set("min", r.min);
+      if (!v.has("max")) v.set("max", r.max);
+    }
+    if (p.has("signals"))
+      for (const std::string& signal : p.names("signals")) {
+        const SignalRange r = declared(signal);
+        Params v;
+        v.set("signal", signal);
+        v.set("min", r.min);
+        v.set("max", r.max);
+        v.set("resolution", p.integer("resolution"));
+        v.set("wrap", false);
+        variables.push_back(std::move(v));
+      }
+    p.set("variables", std::move(variables));
+    return p;
   }
 
   void declare_features() {
@@ -352,6 +411,7 @@ class Compiler {
   const Spec& config_;
   std::shared_ptr<LuaState> lua_;
   Diagnostics& diagnostics_;
+  const SignalTable* env_signals_ = nullptr;  // the environment's signals and their declared ranges
   HordeBlueprint blueprint_;
   std::vector<std::string> names_;
   std::map<std::string, Index> index_;
@@ -391,6 +451,8 @@ RunSettings read_run_settings(const Spec& run) {
   const Spec* log = run.find("log");
   s.log_interval = integer(log, "interval", s.log_interval);
   s.checkpoint_every = integer(&run, "checkpoint_every", s.checkpoint_every);
+  s.bin_games = integer(&run, "bin_games", s.bin_games);
+  if (const Spec* v = run.find("compare_with"); v && v->is_string()) s.compare_with = v->as_string();
   if (const Spec* metrics = log ? log->find("metrics") : nullptr; metrics && metrics->is_list())
     for (const auto& m : metrics->items()) s.metrics.push_back(m.as_string());
   if (const Spec* record = run.find("record")) {

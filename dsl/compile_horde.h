@@ -32,6 +32,8 @@ struct RunSettings {
   bool record_trajectory = false;      // write experience.hxp
   std::string runs_folder = "runs";    // where run folders go
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
+  std::string compare_with = "none";   // soccer_roles: the baseline played on the same game seeds
+  std::uint64_t bin_games = 20;        // soccer_roles: games per bin of the summary
 };
 
 struct CompiledHorde {
@@ -41,7 +43,9 @@ struct CompiledHorde {
   std::shared_ptr<LuaState> lua;               // keeps the config's Lua functions alive
   std::shared_ptr<const LuaSignalView> view;   // the `s` every Lua function reads
   std::size_t derived_signals = 0;             // signals the slots compiled to
-  bool ok() const { return model != nullptr; }
+  // True when it compiled: a model, or no demons for an environment that plays without them.
+  bool ok() const { return model != nullptr || (environment && environment->plays_without_demons() && no_demons); }
+  bool no_demons = false;                      // the config declares no demon (then model is null)
 };
 
 // Compiles `config` (the spec of a successful load_config); on failure returns an empty

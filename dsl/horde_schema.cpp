@@ -66,7 +66,11 @@ Schema run_schema() {
       defaulted("log", log, Spec::map(), "logging"),
       defaulted("record", record, Spec::map(), "what the run folder keeps"),
       defaulted("checkpoint_every", Schema::integer().at_least(0), Spec::integer(0),
-                "steps between two checkpoints that `horde run --resume` continues from (0: none)"),
+                "steps between two checkpoints that `horde run --resume` continues from (0: none; soccer: games)"),
+      defaulted("compare_with", Schema::string().one_of({"none", "hand_tuned", "static", "scram"}), Spec::string("none"),
+                "soccer_roles: also play this strategy on the same game seeds and report it beside ours"),
+      defaulted("bin_games", Schema::integer().at_least(1), Spec::integer(20),
+                "soccer_roles: games per bin of the summary's learning curve"),
   });
   return run.then([](Spec& value, const KeyPath& path, ValidationContext& context) {
     if (value.find("steps")->as_int() == 0 && value.find("episodes")->as_int() == 0) {
@@ -86,7 +90,8 @@ Schema horde_config_schema(const Registries& registries, const SlotServices* ser
                 "feature maps φ, by name"),
       defaulted("policies", Schema::dictionary(policy_slot(registries.policies, services)), Spec::map(),
                 "policies π and π_b, by name"),
-      required("demons", Schema::list(demon_schema(registries, services)).keyed_by("name", "demon"), "the demons"),
+      defaulted("demons", Schema::list(demon_schema(registries, services)).keyed_by("name", "demon"), Spec::list(),
+                "the demons (none only where the environment plays without them, e.g. a fixed soccer strategy)"),
       defaulted("run", run_schema(), Spec::map(), "the run"),
   });
 }

@@ -22,6 +22,23 @@ Schema schema_of(const ParamSpec& param) {
     case ParamSpec::Type::numbers: return Schema::list(with_bounds(Schema::number(), param));
     case ParamSpec::Type::signals: return Schema::list(Schema::string().refers_to("signal"));
     case ParamSpec::Type::records: return Schema::list(Schema::record(fields_from_params(param.fields)));
+    case ParamSpec::Type::record: return Schema::record(fields_from_params(param.fields));
+    case ParamSpec::Type::texts: {
+      const Schema element = param.choices.empty() ? Schema::string() : Schema::string().one_of(param.choices);
+      const Schema list = Schema::list(element);
+      std::string expected = "a string or a list of strings";
+      if (!param.choices.empty()) {
+        expected = "one of";
+        for (const auto& c : param.choices) expected += (expected == "one of" ? " " : ", ") + c;
+        expected += ", or a list of them";
+      }
+      return Schema::custom(expected, [list](Spec& value, const KeyPath& path, ValidationContext& context) {
+        if (value.is_string()) value = Spec::list({value}, value.location());
+        validate(value, list, path, context);
+        if (value.is_list() && value.items().empty())
+          context.diagnostics.error(value.location(), path, "expected at least one entry");
+      });
+    }
   }
   return Schema::any();
 }
@@ -65,6 +82,7 @@ Field field_from_param(const ParamSpec& param) {
   Schema schema = schema_of(param).doc(param.doc);
   if (param.required) return required(param.name, schema, param.doc);
   if (param.fallback) return defaulted(param.name, schema, spec_from_param_value(*param.fallback), param.doc);
+  if (param.type == ParamSpec::Type::record) return defaulted(param.name, schema, Spec::map(), param.doc);
   return optional(param.name, schema, param.doc);
 }
 

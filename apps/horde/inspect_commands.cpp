@@ -38,6 +38,8 @@ const char* param_type(ParamSpec::Type t) {
     case ParamSpec::Type::numbers: return "numbers";
     case ParamSpec::Type::signals: return "signals";
     case ParamSpec::Type::records: return "list of maps";
+    case ParamSpec::Type::record: return "map";
+    case ParamSpec::Type::texts: return "string or list";
   }
   return "?";
 }

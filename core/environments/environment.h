@@ -49,6 +49,9 @@ class Environment {
   void save(StateWriter& out) const;
   void load(StateReader& in);  // into an environment built with the same options
   virtual bool checkpointable() const noexcept { return false; }  // save() and load() work
+  // True when a config may declare no demon (the environment then plays on its own, e.g. a
+  // fixed soccer strategy): such a config compiles to no model.
+  virtual bool plays_without_demons() const noexcept { return false; }
 
  protected:
   // What one transition produced, besides the observation the subclass wrote.

@@ -21,6 +21,17 @@ SignalTable::SignalTable(std::vector<std::string> names) : names_(std::move(name
   }
 }
 
+SignalTable::SignalTable(std::vector<std::string> names, std::vector<std::optional<SignalRange>> ranges)
+    : SignalTable(std::move(names)) {
+  if (ranges.size() != names_.size())
+    throw std::invalid_argument("SignalTable: " + std::to_string(ranges.size()) + " ranges for " +
+                                std::to_string(names_.size()) + " signals");
+  for (std::size_t i = 0; i < ranges.size(); ++i)
+    if (ranges[i] && !(ranges[i]->min < ranges[i]->max))
+      throw std::invalid_argument("SignalTable: signal \"" + names_[i] + "\" has an empty range");
+  ranges_ = std::move(ranges);
+}
+
 std::optional<std::size_t> SignalTable::find(std::string_view name) const noexcept {
   for (std::size_t i = 0; i < names_.size(); ++i)
     if (names_[i] == name) return i;

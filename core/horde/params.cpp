@@ -131,4 +131,10 @@ ParamSpec bounded(ParamSpec spec, std::optional<double> min, std::optional<doubl
   return spec;
 }
 
+ParamSpec record_param(std::string name, std::string doc, std::vector<ParamSpec> fields) {
+  ParamSpec p = typed_param(std::move(name), ParamSpec::Type::record, std::move(doc), false);
+  p.fields = std::move(fields);
+  return p;
+}
+
 }  // namespace horde

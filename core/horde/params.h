@@ -55,6 +55,8 @@ struct ParamSpec {
     numbers,  // a list of reals
     signals,  // a list of signal names
     records,  // a list of maps, each with `fields`
+    record,   // one map with `fields` (always present; its values reach Params as "name.field")
+    texts,    // a list of strings (choices, if given, restrict each); one string is a list of one
   };
   std::string name;                   // the key users write
   Type type = Type::number;
@@ -74,6 +76,7 @@ ParamSpec boolean_param(std::string name, std::string doc, bool fallback);
 ParamSpec text_param(std::string name, std::string doc, std::vector<std::string> choices, std::string fallback);
 ParamSpec signal_param(std::string name, std::string doc);   // required
 ParamSpec typed_param(std::string name, ParamSpec::Type type, std::string doc, bool is_required);  // any type, no default
+ParamSpec record_param(std::string name, std::string doc, std::vector<ParamSpec> fields);  // a nested map
 ParamSpec required(ParamSpec spec);                          // marks it required (drops the default)
 ParamSpec bounded(ParamSpec spec, std::optional<double> min, std::optional<double> max, bool min_exclusive = false);
 

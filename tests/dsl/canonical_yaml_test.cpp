@@ -93,7 +93,9 @@ TEST(CanonicalYaml, ResolvedConfigIsCompleteAndInSchemaOrder) {
             "  record:\n"
             "    folder: runs\n"
             "    trajectory: false\n"
-            "  checkpoint_every: 0\n");
+            "  checkpoint_every: 0\n"
+            "  compare_with: none\n"
+            "  bin_games: 20\n");
 }
 
 TEST(CanonicalYaml, PrintLoadPrintIsTheIdentity) {

@@ -118,8 +118,7 @@ TEST(Validation, MissingKeysAndEmptyConfigs) {
             "2 errors\n");
   EXPECT_EQ(report(""),
             "c.yaml:1:1: error: missing required key 'environment'\n"
-            "c.yaml:1:1: error: missing required key 'demons'\n"
-            "2 errors\n");
+            "1 error\n");  // no demons is a compile error, unless the environment plays without them
   EXPECT_EQ(report(config(kLearner, kQuestion, kAnswer, "run: {steps: 0}\n")),
             "c.yaml:11:6: error: run: steps and episodes are both 0: the run would never stop\n1 error\n");
 }
