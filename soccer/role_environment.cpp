@@ -15,6 +15,11 @@ RoleEnvironment::RoleEnvironment(const SimParams& params, const RoleEnvironmentC
 
 RoleEnvironment::~RoleEnvironment() = default;
 
+void RoleEnvironment::start_game(std::uint64_t game_index, const std::string& opponent) {
+  config_.opponent = opponent;
+  start_game(game_index);
+}
+
 void RoleEnvironment::start_game(std::uint64_t game_index) {
   GameOptions options;
   options.team_size = config_.team_size;

@@ -50,6 +50,8 @@ class RoleEnvironment {
 
   // Starts game `game_index` of the series (its own random streams).
   void start_game(std::uint64_t game_index);
+  // The same against another opponent preset (series played round robin).
+  void start_game(std::uint64_t game_index, const std::string& opponent);
   // Runs to the next decision point or goal; false once the game is over (after closing all
   // open decisions, which then appear in agents() with terminal = false).
   bool advance();

@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "apps/horde/commands.h"
+#include "soccer/soccer_roles.h"
 
 int main(int argc, char** argv) {
   using namespace horde;
+  soccer::register_soccer_environments();
   CommandLine c;
   try {
     c = parse_command_line(argc, argv);

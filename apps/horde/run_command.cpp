@@ -15,83 +15,19 @@
 #include "apps/horde/load_horde.h"
 #include "apps/horde/progress.h"
 #include "apps/horde/run_record.h"
+#include "apps/horde/interrupt.h"
+#include "apps/horde/run_files.h"
+#include "apps/horde/series_run.h"
 #include "apps/horde/soccer_run.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
 #include "core/horde/state_archive.h"
 #include "core/rng.h"
 #include "dsl/canonical_yaml.h"
+#include "soccer/soccer_roles.h"
 
 namespace horde {
 namespace {
-
-std::atomic<bool> interrupted{false};
-
-extern "C" void on_interrupt(int) { interrupted = true; }
-
-// Restores the previous SIGINT/SIGTERM handlers when the run ends.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted = false;
-    old_int_ = std::signal(SIGINT, on_interrupt);
-    old_term_ = std::signal(SIGTERM, on_interrupt);
-  }
-  ~InterruptGuard() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
-
-std::string hex(std::uint64_t x) {
-  std::ostringstream out;
-  out << std::hex << x;
-  return out.str();
-}
-
-std::string host_name() {
-  char buf[256] = {0};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
-void write_meta(const RunRecord& record, const CommandLine& c, const LoadedHorde& loaded, const std::string& yaml,
-                const RunSettings& run, std::size_t threads) {
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object()
-      .field("config", c.positional[0])
-      .field("config_hash", hex(hash_name(yaml)))
-      .field("git_commit", build_commit())
-      .field("git_dirty", build_dirty())
-      .field("seed", run.seed)
-      .field("threads", static_cast<std::uint64_t>(threads))
-      .field("host", host_name())
-      .field("compiler", build_compiler())
-      .field("build_type", build_type())
-      .field("real", sizeof(Real) == 4 ? "float32" : "float64");
-  json.key("overrides").begin_array();
-  for (const auto& o : c.overrides) json.value(o);
-  json.end_array();
-  json.key("files").begin_array();
-  for (const auto& f : loaded.config.files) json.value(f);
-  json.end_array();
-  json.end_object();
-  record.write_text("meta.json", text.str());
-}
-
-// Copies the config's files (the Lua ones under lua/, the others under config/).
-void copy_files(const RunRecord& record, const LoadedHorde& loaded) {
-  for (const auto& f : loaded.config.files) {
-    const std::filesystem::path p(f);
-    const bool lua = p.extension() == ".lua";
-    record.copy_in(f, (lua ? "lua/" : "config/") + p.filename().string());
-  }
-}
 
 struct Totals {
   std::uint64_t steps = 0, episodes = 0;
@@ -329,6 +265,8 @@ int resume_run(const CommandLine& c) {
   if (yaml.empty()) throw std::runtime_error(s.record.path("config.yaml").string() + ": missing; cannot resume");
   s.config_hash = hash_name(yaml);
   s.loaded = load_recorded_config(s.record, yaml);
+  if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(s.loaded.compiled.environment.get()))
+    return resume_role_series(c, std::move(s.record), s.loaded, *soccer);
   s.run = s.loaded.compiled.run;
   if (c.threads) s.run.threads = *c.threads;
   Environment& env = *s.loaded.compiled.environment;
@@ -375,17 +313,13 @@ int run_command(const CommandLine& c) {
     return 2;
   }
   if (c.threads) run.threads = *c.threads;
+  if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(loaded.compiled.environment.get()))
+    return run_role_series(c, loaded, run, *soccer);
   require_checkpointable(run, *loaded.compiled.environment);
   const std::string yaml = print_yaml(loaded.config.spec);
   Session s{RunRecord(c.out.empty() ? "" : c.out, config_name(path)), std::move(loaded), run, hash_name(yaml),
             {}, {}, {}, {}, -1, false};
-  s.record.set_status("running", "", 0);
-  s.record.write_text("config.yaml", yaml);
-  std::string overrides_text;
-  for (const auto& o : c.overrides) overrides_text += o + "\n";
-  s.record.write_text("overrides.txt", overrides_text);
-  copy_files(s.record, s.loaded);
-  write_meta(s.record, c, s.loaded, yaml, run, run.threads);
+  write_run_inputs(s.record, c, s.loaded, yaml, run);
 
   Environment& env = *s.loaded.compiled.environment;
   s.horde = std::make_unique<Horde>(*s.loaded.compiled.model, env, run.seed, run.threads);

@@ -1,0 +1,417 @@
+#include "apps/horde/series_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "apps/horde/interrupt.h"
+#include "apps/horde/json_writer.h"
+#include "apps/horde/run_files.h"
+#include "core/horde/state_archive.h"
+#include "core/rng.h"
+#include "dsl/canonical_yaml.h"
+#include "soccer/role_series.h"
+#include "soccer/sim_config.h"
+
+namespace horde {
+namespace {
+
+using soccer::GameRecord;
+
+constexpr const char* kGamesHeader = "game,opponent,goals_for,goals_against,goal_difference,result,cycles,striker_changes,decisions\n";
+
+// An append-only CSV file that a resumed run cuts back to a checkpoint's offset.
+class CsvFile {
+ public:
+  CsvFile(const std::filesystem::path& file, const char* header, std::int64_t keep_bytes = -1) : file_(file) {
+    if (keep_bytes >= 0) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(keep_bytes));
+    out_.open(file, keep_bytes >= 0 ? std::ios::app : std::ios::trunc);
+    if (!out_) throw std::runtime_error(file.string() + ": cannot write");
+    if (keep_bytes < 0) out_ << header;
+  }
+  void row(const GameRecord& g) {
+    out_ << g.game << ',' << g.opponent << ',' << g.goals_for << ',' << g.goals_against << ',' << g.difference() << ','
+         << g.result() << ',' << g.cycles << ',' << g.striker_changes << ',' << g.decisions << '\n';
+    if (!out_) throw std::runtime_error(file_.string() + ": write failed");
+  }
+  std::uint64_t bytes() {
+    out_.flush();
+    return std::filesystem::file_size(file_);
+  }
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream out_;
+};
+
+// W/D/L and the goal difference's mean and sample sd over a range of games.
+struct Tally {
+  int wins = 0, draws = 0, losses = 0;
+  double mean = 0, sd = 0, goals_for = 0, goals_against = 0;
+  int games() const { return wins + draws + losses; }
+};
+
+Tally tally(const std::vector<GameRecord>& games, std::size_t begin, std::size_t end) {
+  Tally t;
+  double sum = 0, ss = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const int d = games[k].difference();
+    (d > 0 ? t.wins : d == 0 ? t.draws : t.losses)++;
+    sum += d;
+    t.goals_for += games[k].goals_for;
+    t.goals_against += games[k].goals_against;
+  }
+  const double n = static_cast<double>(end - begin);
+  if (n == 0) return t;
+  t.mean = sum / n;
+  for (std::size_t k = begin; k < end; ++k) ss += (games[k].difference() - t.mean) * (games[k].difference() - t.mean);
+  t.sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0;
+  t.goals_for /= n;
+  t.goals_against /= n;
+  return t;
+}
+
+void write_tally(JsonWriter& json, const Tally& t) {
+  json.field("games", t.games())
+      .field("wins", t.wins)
+      .field("draws", t.draws)
+      .field("losses", t.losses)
+      .field("mean_goal_difference", t.mean)
+      .field("sd_goal_difference", t.sd)
+      .field("mean_goals_for", t.goals_for)
+      .field("mean_goals_against", t.goals_against);
+}
+
+// The series as JSON: the whole, then per bin of `bin` games.
+void write_series(JsonWriter& json, const std::vector<GameRecord>& games, std::size_t bin) {
+  json.begin_object();
+  write_tally(json, tally(games, 0, games.size()));
+  json.key("bins").begin_array();
+  for (std::size_t b = 0; b < games.size(); b += bin) {
+    json.begin_object().field("first_game", static_cast<std::uint64_t>(b));
+    write_tally(json, tally(games, b, std::min(games.size(), b + bin)));
+    json.end_object();
+  }
+  json.end_array().end_object();
+}
+
+std::string format_tally(const Tally& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "W/D/L %d/%d/%d  goal difference %+.2f +- %.2f (goals %.2f : %.2f, %d games)", t.wins,
+                t.draws, t.losses, t.mean, t.sd, t.goals_for, t.goals_against, t.games());
+  return buf;
+}
+
+// One line per game on a terminal (redrawn), every tenth of the series otherwise.
+class SeriesProgress {
+ public:
+  SeriesProgress(std::uint64_t games, bool enabled)
+      : games_(games), enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0),
+        start_(std::chrono::steady_clock::now()) {}
+  void update(const std::vector<GameRecord>& played, std::uint64_t done) {
+    if (!enabled_ || (!terminal_ && done % std::max<std::uint64_t>(1, games_ / 10) != 0 && done != games_)) return;
+    const Tally t = tally(played, 0, played.size());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = played.empty() ? 0 : seconds / static_cast<double>(played.size()) * static_cast<double>(games_ - done);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "game %llu/%llu  W/D/L %d/%d/%d  goal difference %+.2f  %.0f s, ETA %.0f s",
+                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(games_), t.wins, t.draws,
+                  t.losses, t.mean, seconds, eta);
+    std::cerr << (terminal_ ? "\r" : "") << buf << (terminal_ ? "\033[K" : "\n") << std::flush;
+  }
+  void finish() {
+    if (enabled_ && terminal_) std::cerr << "\n";
+  }
+
+ private:
+  std::uint64_t games_;
+  bool enabled_, terminal_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// What a series run works with; fresh and resumed runs share it.
+struct SeriesSession {
+  const CommandLine& command;
+  RunRecord record;
+  LoadedHorde& loaded;
+  RunSettings run;
+  const soccer::SoccerRolesEnvironment& env;
+  std::uint64_t config_hash = 0;
+  std::unique_ptr<soccer::RoleSeries> series;  // null for a fixed strategy
+  std::vector<GameRecord> games, baseline;     // played so far
+  std::vector<double> peak_rupee;              // per agent demon, the largest RUPEE at a game's end
+  double seconds = 0;                          // learning time before this process (resumed runs)
+  std::int64_t checkpoint_game = -1;           // games done at the last checkpoint
+};
+
+std::string agent_demon(const SeriesSession& s, std::size_t agent, std::size_t demon) {
+  return "agent" + std::to_string(s.series->slot(agent)) + "." + s.series->horde(agent).model().demons()[demon].decl.name;
+}
+
+void write_metrics(SeriesSession& s, MetricsWriter& metrics) {
+  if (!s.series) return;
+  const auto& wanted = s.run.metrics;
+  const std::size_t demons = s.series->horde(0).model().demons().size();
+  for (std::size_t a = 0; a < s.series->agents(); ++a) {
+    const Horde& h = s.series->horde(a);
+    for (std::size_t d = 0; d < demons; ++d) {
+      const DemonReport& r = h.report(static_cast<Index>(d));
+      const std::string name = agent_demon(s, a, d);
+      for (const auto& m : wanted) {
+        if (m == "prediction") metrics.row(h.steps(), name, "prediction", r.prediction);
+        else if (m == "td_error") metrics.row(h.steps(), name, "td_error", r.delta);
+        else if (m == "ude") metrics.row(h.steps(), name, "ude", r.ude);
+        else if (m == "rupee") metrics.row(h.steps(), name, "rupee", r.rupee);
+      }
+      if (h.monitors_rupee()) {
+        double& peak = s.peak_rupee[a * demons + d];
+        peak = std::max(peak, static_cast<double>(r.rupee));
+      }
+    }
+  }
+}
+
+void write_summary(const SeriesSession& s, const std::string& status) {
+  const soccer::RoleSeriesConfig& c = s.env.config();
+  std::ostringstream text;
+  JsonWriter json(text);
+  json.begin_object().field("status", status).field("team", c.team).field("team_size", c.team_size);
+  json.key("opponents").begin_array();
+  for (const auto& o : c.opponents) json.value(o);
+  json.end_array();
+  json.field("seconds", s.seconds).field("bin_games", s.run.bin_games);
+  json.key("series");
+  write_series(json, s.games, s.run.bin_games);
+  if (!s.baseline.empty()) {
+    json.field("baseline_team", s.run.compare_with).key("baseline");
+    write_series(json, s.baseline, s.run.bin_games);
+  }
+  if (s.series) {
+    const std::size_t demons = s.series->horde(0).model().demons().size();
+    json.field("learning_agents", static_cast<std::uint64_t>(s.series->agents()))
+        .field("demons_per_agent", static_cast<std::uint64_t>(demons));
+    json.key("agents").begin_array();
+    for (std::size_t a = 0; a < s.series->agents(); ++a) {
+      const Horde& h = s.series->horde(a);
+      json.begin_object()
+          .field("slot", s.series->slot(a))
+          .field("decisions", h.steps())
+          .field("episodes", h.episodes());
+      json.key("demons").begin_array();
+      std::uint64_t learned = 0;
+      for (std::size_t d = 0; d < demons; ++d) {
+        const DemonReport& r = h.report(static_cast<Index>(d));
+        json.begin_object()
+            .field("name", h.model().demons()[d].decl.name)
+            .field("prediction", static_cast<double>(r.prediction))
+            .field("td_error", static_cast<double>(r.delta))
+            .field("ude", static_cast<double>(r.ude));
+        if (h.monitors_rupee()) {
+          // Learned: RUPEE fell below a tenth of its peak at a game's end (White 2015 §8.4.2).
+          const double peak = s.peak_rupee[a * demons + d];
+          const bool done = peak > 0 && static_cast<double>(r.rupee) < 0.1 * peak;
+          learned += done ? 1 : 0;
+          json.field("rupee", static_cast<double>(r.rupee)).field("peak_rupee", peak).field("learned", done);
+        }
+        json.end_object();
+      }
+      json.end_array();
+      if (h.monitors_rupee()) json.field("demons_learned", learned);
+      json.end_object();
+    }
+    json.end_array();
+  }
+  json.end_object();
+  s.record.write_text("summary.json", text.str());
+}
+
+// checkpoint/state.bin: every agent's Horde, then the games played and the files' offsets.
+template <class Archive, class Bytes>
+void series_fields(Archive& a, SeriesSession& s, Bytes& games_bytes, Bytes& baseline_bytes, Bytes& metrics_bytes) {
+  a.section("series");
+  std::uint64_t played = s.games.size();
+  a.io(played);
+  a.io(s.seconds);
+  a.io(s.peak_rupee);
+  a.io(games_bytes);
+  a.io(baseline_bytes);
+  a.io(metrics_bytes);
+  s.games.resize(played);
+  s.baseline.resize(s.run.compare_with == "none" ? 0 : played);
+}
+
+std::vector<GameRecord> read_games(const std::filesystem::path& file, std::size_t count) {
+  std::ifstream in(file);
+  std::vector<GameRecord> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (out.size() < count && std::getline(in, line)) {
+    std::istringstream row(line);
+    GameRecord g;
+    std::string field;
+    std::vector<std::string> f;
+    while (std::getline(row, field, ',')) f.push_back(field);
+    if (f.size() != 9) throw std::runtime_error(file.string() + ": a row of " + std::to_string(f.size()) + " fields");
+    g.game = std::stoull(f[0]);
+    g.opponent = f[1];
+    g.goals_for = std::stoi(f[2]);
+    g.goals_against = std::stoi(f[3]);
+    g.cycles = std::stoi(f[6]);
+    g.striker_changes = std::stoi(f[7]);
+    g.decisions = std::stoi(f[8]);
+    out.push_back(g);
+  }
+  if (out.size() != count) throw std::runtime_error(file.string() + ": fewer games than the checkpoint counts");
+  return out;
+}
+
+int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baseline_bytes, std::int64_t metrics_bytes) {
+  const soccer::RoleSeriesConfig& c = s.env.config();
+  const bool resumed = games_bytes >= 0;
+  CsvFile games(s.record.path("games.csv"), kGamesHeader, games_bytes);
+  std::unique_ptr<CsvFile> baseline;
+  if (s.run.compare_with != "none")
+    baseline = std::make_unique<CsvFile>(s.record.path("baseline.csv"), kGamesHeader, baseline_bytes);
+  std::unique_ptr<MetricsWriter> metrics;
+  if (s.series)
+    metrics = resumed ? std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), static_cast<std::uint64_t>(metrics_bytes))
+                      : std::make_unique<MetricsWriter>(s.record.path("metrics.csv"));
+  SeriesProgress progress(static_cast<std::uint64_t>(c.games), !s.command.quiet);
+  InterruptGuard guard;
+  std::string status = "done", reason;
+  const double before = s.seconds;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto checkpoint = [&] {
+    std::filesystem::create_directories(s.record.checkpoint_file().parent_path());
+    s.seconds = elapsed();
+    std::uint64_t gb = games.bytes(), bb = baseline ? baseline->bytes() : 0, mb = metrics ? metrics->bytes() : 0;
+    StateWriter out(s.record.checkpoint_file(), s.config_hash);
+    s.series->save(out);
+    series_fields(out, s, gb, bb, mb);
+    out.commit();
+    s.checkpoint_game = static_cast<std::int64_t>(s.games.size());
+    s.record.set_status("running", "", s.games.size(), s.checkpoint_game);
+  };
+  try {
+    for (std::uint64_t g = s.games.size(); g < static_cast<std::uint64_t>(c.games); ++g) {
+      if (interrupted) {
+        status = "failed";
+        reason = "interrupted (SIGINT/SIGTERM) after game " + std::to_string(g);
+        if (s.series && s.run.checkpoint_every > 0) {
+          if (static_cast<std::int64_t>(g) != s.checkpoint_game) checkpoint();
+          reason += "; resume with: horde run --resume " + s.record.folder().string();
+        }
+        break;
+      }
+      const GameRecord played = s.series ? s.series->play(g) : soccer::play_fixed_game(c, c.team, s.run.seed, g);
+      s.games.push_back(played);
+      games.row(played);
+      if (baseline) {
+        s.baseline.push_back(soccer::play_fixed_game(c, s.run.compare_with, s.run.seed, g));
+        baseline->row(s.baseline.back());
+      }
+      if (metrics && ((g + 1) % s.run.log_interval == 0 || g + 1 == static_cast<std::uint64_t>(c.games)))
+        write_metrics(s, *metrics);
+      if (s.series && s.run.checkpoint_every > 0 && (g + 1) % s.run.checkpoint_every == 0) checkpoint();
+      progress.update(s.games, g + 1);
+    }
+  } catch (const std::exception& e) {
+    status = "failed";
+    reason = e.what();
+  }
+  progress.finish();
+  s.seconds = elapsed();
+  games.bytes();
+  if (baseline) baseline->bytes();
+  if (metrics) metrics->flush();
+  write_summary(s, status);
+  s.record.set_status(status, reason, s.games.size(), s.checkpoint_game);
+  const Tally all = tally(s.games, 0, s.games.size());
+  std::cout << "series " << status << ": " << c.team << " against ";
+  for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? "/" : "") << c.opponents[k];
+  std::cout << ", " << c.team_size << "v" << c.team_size << ", " << s.seconds << " s\n";
+  std::cout << "  " << c.team << ":  " << format_tally(all) << "\n";
+  const std::size_t bin = s.run.bin_games, n = s.games.size();
+  if (n > bin) std::cout << "  last " << bin << " games: " << format_tally(tally(s.games, n - bin, n)) << "\n";
+  if (!s.baseline.empty()) {
+    std::cout << "  " << s.run.compare_with << " on the same game seeds: "
+              << format_tally(tally(s.baseline, 0, s.baseline.size())) << "\n";
+    if (n > bin)
+      std::cout << "  " << s.run.compare_with << ", last " << bin << " games: "
+                << format_tally(tally(s.baseline, n - bin, n)) << "\n";
+  }
+  if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
+  std::cout << "results: " << s.record.folder().string() << "\n";
+  return status == "done" ? 0 : 1;
+}
+
+// Refuses what a series cannot play; "" when fine.
+std::string series_problem(const LoadedHorde& loaded, const soccer::RoleSeriesConfig& c) {
+  if (c.learning() && loaded.compiled.no_demons) return "environment.team: learner needs demons (a role demon at least)";
+  if (!c.learning() && !loaded.compiled.no_demons)
+    return "environment.team: '" + c.team + "' is a fixed strategy and plays without demons; remove the demons or set team: learner";
+  return "";
+}
+
+std::unique_ptr<soccer::RoleSeries> make_series(const LoadedHorde& loaded, const RunSettings& run,
+                                                const soccer::SoccerRolesEnvironment& env) {
+  if (!env.config().learning()) return nullptr;
+  auto series = std::make_unique<soccer::RoleSeries>(env, *loaded.compiled.model, run.seed, run.threads);
+  if (std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end()) series->monitor_rupee();
+  return series;
+}
+
+}  // namespace
+
+int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings& run,
+                    const soccer::SoccerRolesEnvironment& env) {
+  if (const std::string problem = series_problem(loaded, env.config()); !problem.empty()) {
+    std::cerr << c.positional[0] << ": error: " << problem << "\n";
+    return 2;
+  }
+  const std::string yaml = print_yaml(loaded.config.spec);
+  SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0])), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, 0, -1};
+  write_run_inputs(s.record, c, loaded, yaml, run);
+  s.record.write_text("sim.yaml", soccer::sim_params_yaml(env.config().sim));
+  s.series = make_series(loaded, run, env);
+  if (s.series) s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
+  return play_series(s, -1, -1, -1);
+}
+
+int resume_role_series(const CommandLine& c, RunRecord record, LoadedHorde& loaded,
+                       const soccer::SoccerRolesEnvironment& env) {
+  RunSettings run = loaded.compiled.run;
+  if (c.threads) run.threads = *c.threads;
+  const std::string yaml = record.read_text("config.yaml");
+  SeriesSession s{c, std::move(record), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, 0, -1};
+  s.series = make_series(loaded, run, env);
+  if (!s.series) throw std::runtime_error("a fixed-strategy series keeps no checkpoint; run it again");
+  s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
+  // Everything is read and checked before the folder is touched.
+  StateReader in(s.record.checkpoint_file(), s.config_hash);
+  s.series->load(in);
+  std::uint64_t games_bytes = 0, baseline_bytes = 0, metrics_bytes = 0;
+  std::uint64_t played = 0;
+  {
+    // series_fields reads the count into s.games' size.
+    series_fields(in, s, games_bytes, baseline_bytes, metrics_bytes);
+    played = s.games.size();
+  }
+  in.finish();
+  s.games = read_games(s.record.path("games.csv"), played);
+  if (s.run.compare_with != "none") s.baseline = read_games(s.record.path("baseline.csv"), played);
+  s.checkpoint_game = static_cast<std::int64_t>(played);
+  s.record.set_status("running", "resumed after game " + std::to_string(played), played, s.checkpoint_game);
+  if (!c.quiet) std::cerr << "resuming " << s.record.folder().string() << " after game " << played << "\n";
+  return play_series(s, static_cast<std::int64_t>(games_bytes), static_cast<std::int64_t>(baseline_bytes),
+                     static_cast<std::int64_t>(metrics_bytes));
+}
+
+}  // namespace horde

@@ -1,0 +1,83 @@
+// The series driver of the `soccer_roles` environment: plays the games of a series and feeds
+// each learning agent's Horde its own stream of decisions (paper sections 4-6, DESIGN.md
+// "Many agents in one game"). One immutable HordeModel; one Horde per learning agent (slots
+// 1..n-1: the goalie does not learn), with its own weights, traces, monitors and behaviour
+// stream seeded from (run seed, slot).
+//
+// An agent's episode is a run of decisions: a decision it takes after none is open is a first
+// step; closing one and taking the next is a mid step; a goal closes it as terminal (discount
+// 0; z from the goal_for/goal_against signals); becoming the striker is a pseudo-termination
+// (discount 0, the trace cut, no learning until it takes a role again); the end of a game
+// closes it as a cut (last step, discount kept). Weights persist across the games of a
+// series; traces restart with each game's first decision. Agents learn in parallel; results
+// do not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/horde/horde.h"
+#include "core/horde/model.h"
+#include "core/horde/thread_pool.h"
+#include "soccer/role_environment.h"
+#include "soccer/soccer_roles.h"
+
+namespace horde::soccer {
+
+// One game of a series, from our side's view (a row of games.csv).
+struct GameRecord {
+  std::uint64_t game = 0;       // game index in the series
+  std::string opponent;         // right team preset
+  int goals_for = 0;            // our goals
+  int goals_against = 0;        // theirs
+  int cycles = 0;               // cycles played
+  int striker_changes = 0;      // times a learning agent became the striker
+  int decisions = 0;            // role decisions taken by the learning agents
+  int difference() const { return goals_for - goals_against; }
+  // "win", "draw" or "loss".
+  const char* result() const { return difference() > 0 ? "win" : difference() == 0 ? "draw" : "loss"; }
+};
+
+// Plays game `index` with a fixed strategy (config.team, not "learner") against config.opponent(index).
+GameRecord play_fixed_game(const RoleSeriesConfig& config, const std::string& team, std::uint64_t seed,
+                           std::uint64_t index);
+
+class RoleSeries {
+ public:
+  // A learning series: model compiled against env's signals (both must outlive this);
+  // threads: agents learning at once.
+  RoleSeries(const SoccerRolesEnvironment& env, const HordeModel& model, std::uint64_t seed, std::size_t threads = 1);
+  ~RoleSeries();
+
+  // Plays game `index` of the series, every learning agent learning from its decisions.
+  GameRecord play(std::uint64_t index);
+
+  // RUPEE for every demon of every agent (Horde::monitor_rupee).
+  void monitor_rupee() {
+    for (auto& h : hordes_) h->monitor_rupee();
+  }
+  std::size_t agents() const noexcept { return hordes_.size(); }          // learning agents
+  int slot(std::size_t agent) const noexcept { return static_cast<int>(agent) + 1; }  // its team slot
+  const Horde& horde(std::size_t agent) const { return *hordes_.at(agent); }
+  // Checkpoints at game boundaries: every agent's Horde (the games are seeded by index, so no
+  // simulator state is needed).
+  void save(StateWriter& out) const;
+  void load(StateReader& in);
+
+ private:
+  void observe(const AgentStep& step, std::uint64_t game, std::vector<double>& out) const;
+
+  const SoccerRolesEnvironment& env_;
+  const HordeModel& model_;
+  std::uint64_t seed_;
+  ThreadPool pool_;
+  RoleEnvironment game_;
+  std::vector<std::unique_ptr<Horde>> hordes_;
+  std::vector<std::vector<double>> observations_;  // per agent, the signals of its time step
+  std::vector<TimeStep> steps_;                    // per agent at this decision point
+  std::vector<const AgentStep*> deciding_;         // the agents reported at this point
+};
+
+}  // namespace horde::soccer
