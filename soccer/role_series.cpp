@@ -80,7 +80,7 @@ GameRecord RoleSeries::play(std::uint64_t index) {
   for (const auto& h : hordes_)
     if (h->in_episode()) throw std::logic_error("RoleSeries: an agent's decision is still open at a game's start");
   bool more = true;
-  while (more) {
+  for (std::uint64_t point = 0; more; ++point) {
     more = game_.advance();
     deciding_.clear();
     for (const AgentStep& a : game_.agents()) {
@@ -101,6 +101,7 @@ GameRecord RoleSeries::play(std::uint64_t index) {
       record.striker_changes += a.pseudo_terminal ? 1 : 0;
       record.decisions += a.must_act ? 1 : 0;
       deciding_.push_back(&a);
+      if (observer_) observer_(point, k, ts);
     }
     pool_.run(deciding_.size(), [&](std::size_t i) {
       const AgentStep& a = *deciding_[i];

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +55,10 @@ class RoleSeries {
   // Plays game `index` of the series, every learning agent learning from its decisions.
   GameRecord play(std::uint64_t index);
 
+  // Called with every time step an agent's Horde is handed (decision point p counts from 0 in
+  // each game), before the Hordes learn from them; for tests and tools. Null: none.
+  using StepObserver = std::function<void(std::uint64_t point, std::size_t agent, const TimeStep& step)>;
+  void set_observer(StepObserver observer) { observer_ = std::move(observer); }
   // RUPEE for every demon of every agent (Horde::monitor_rupee).
   void monitor_rupee() {
     for (auto& h : hordes_) h->monitor_rupee();
@@ -78,6 +83,7 @@ class RoleSeries {
   std::vector<std::vector<double>> observations_;  // per agent, the signals of its time step
   std::vector<TimeStep> steps_;                    // per agent at this decision point
   std::vector<const AgentStep*> deciding_;         // the agents reported at this point
+  StepObserver observer_;
 };
 
 }  // namespace horde::soccer

@@ -12,6 +12,7 @@
 #include "dsl/canonical_yaml.h"
 #include "dsl/spec_diff.h"
 #include "questions/question_functions.h"
+#include "soccer/soccer_roles.h"
 
 namespace horde {
 namespace {
@@ -74,16 +75,34 @@ void list_table(const TypeTable<Builder>& table, const std::string& section, std
   }
 }
 
+// The series a soccer_roles config plays.
+void print_series(const soccer::SoccerRolesEnvironment& env) {
+  const soccer::RoleSeriesConfig& c = env.config();
+  std::cout << "series: " << c.games << " games, " << c.team_size << "v" << c.team_size << ", " << c.team
+            << " against ";
+  for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? ", " : "") << c.opponents[k];
+  if (c.opponents.size() > 1) std::cout << " (round robin by game)";
+  std::cout << "; " << env.state_variables() << " state variables";
+  if (c.learning()) std::cout << "; " << c.team_size - 1 << " learning agents, each its own Horde of the demons below";
+  std::cout << "\n";
+}
+
 }  // namespace
 
 int check_command(const CommandLine& c) {
   LoadedHorde loaded = load_horde(c.positional[0], c.overrides, true);
   if (!loaded.ok()) return report_errors(loaded);
-  const HordeModel& m = *loaded.compiled.model;
   const Environment& env = *loaded.compiled.environment;
   std::cout << c.positional[0] << ": ok\n";
   std::cout << "environment: " << env.name() << " (" << env.signals().size() << " signals, " << env.num_actions()
             << " actions)\n";
+  const auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(&env);
+  if (soccer) print_series(*soccer);
+  if (!loaded.compiled.model) {
+    std::cout << "demons: none (the environment plays on its own)\n";
+    return 0;
+  }
+  const HordeModel& m = *loaded.compiled.model;
   std::cout << "signals: " << m.signal_names().size() << " (" << loaded.compiled.derived_signals
             << " derived from function slots, each computed once per step)\n";
   std::cout << "feature maps: " << m.feature_maps().size() << "\n";
@@ -123,7 +142,12 @@ int check_command(const CommandLine& c) {
   }
   std::cout << "policies: " << m.policies().size() << ", behaviour '" << m.policies()[m.behaviour()].decl.name
             << "'\n";
-  std::cout << "weight memory: " << megabytes(bytes) << " reserved\n";
+  std::cout << "weight memory: " << megabytes(bytes) << " reserved";
+  if (soccer) {
+    const int agents = soccer->config().team_size - 1;
+    std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";
+  }
+  std::cout << "\n";
   return 0;
 }
 

@@ -3,10 +3,12 @@
 #include <filesystem>
 
 #include "dsl/standard_registries.h"
+#include "soccer/soccer_roles.h"
 
 namespace horde {
 
 LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& overrides, bool compile) {
+  soccer::register_soccer_environments();  // the app's environments beside core's
   LoadOptions options;
   options.registries = standard_registries();
   options.registries.environment_signals = [](const Spec& environment) -> std::optional<std::vector<std::string>> {
