@@ -18,7 +18,6 @@
 #include "apps/horde/interrupt.h"
 #include "apps/horde/run_files.h"
 #include "apps/horde/series_run.h"
-#include "apps/horde/soccer_run.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
 #include "core/horde/state_archive.h"
@@ -297,7 +296,6 @@ int resume_run(const CommandLine& c) {
 int run_command(const CommandLine& c) {
   if (!c.resume.empty()) return resume_run(c);
   const std::string& path = c.positional[0];
-  if (is_soccer_match_file(path)) return run_soccer_match(c);
   LoadedHorde loaded = load_horde(path, c.overrides, true);
   RunSettings run = loaded.config.ok() ? loaded.compiled.run : RunSettings{};
   if (!loaded.ok()) {

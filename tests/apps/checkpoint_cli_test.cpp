@@ -117,6 +117,22 @@ TEST_F(Resume, KilledRunResumesFromItsLastCheckpoint) {
   expect_same_results("straight", "killed");
 }
 
+// A soccer role-learning series checkpoints at game boundaries; killed mid-game, it resumes
+// to the same games, baseline games, per-agent metrics and summary as an uninterrupted series.
+TEST_F(Resume, KilledSoccerSeriesResumesToTheSameGames) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
+  const std::vector<std::string> args = {"environment.games=6", "run.checkpoint_every=2", "run.log.interval=1"};
+  run_through(soccer, "environment.games=6 run.checkpoint_every=2 run.log.interval=1", "straight");
+  ASSERT_EQ(run_and_stop(soccer, args, at("killed"), SIGKILL), -SIGKILL);
+  ASSERT_NE(read(at("killed") / "status.json").find("\"status\": \"running\""), std::string::npos)
+      << "the series ended before it could be killed (a very slow machine?)";
+  const Result r = run_horde("run --resume " + at("killed").string() + " --quiet --threads 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("series done: learner against marker"), std::string::npos) << r.out;
+  for (const char* file : {"games.csv", "baseline.csv"}) EXPECT_EQ(read(at("straight") / file), read(at("killed") / file));
+  expect_same_results("straight", "killed");
+}
+
 TEST_F(Resume, LuaConfigResumesFromTheRecordedFiles) {
   // A Lua config's config.yaml cannot be read back: the resumed run reloads the recorded Lua
   // file and overrides and checks that they still resolve to config.yaml. A crash after the

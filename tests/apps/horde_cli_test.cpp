@@ -147,16 +147,48 @@ TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
   EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
 }
 
-TEST_F(HordeCli, SoccerMatchSeriesPrintsWinsDrawsLosses) {
-  const std::string match = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/match_3v3.yaml";
-  const Result r = run_horde("run " + match + " games=2 seed=1 --out " + at("match"));
+// A soccer_roles config is a run like any other: its folder keeps the games, the baseline on
+// the same game seeds, the resolved simulator parameters and each agent's demons.
+TEST_F(HordeCli, SoccerSeriesKeepsGamesBaselineAndAgentMetrics) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/";
+  const Result r = run_horde("run " + soccer + "greedy_gq_3v3.yaml environment.games=3 environment.sim.ball.roll_tau=0.9"
+                             " run.log.interval=1 --quiet --out " + at("series"));
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("W/D/L [0-9]+/[0-9]+/[0-9]+  goal difference"))) << r.out;
-  const std::string summary = read(dir_ / "match/summary.json");
-  EXPECT_EQ(number_after(summary, "games"), 2);
-  const Result bad = run_horde("run " + match + " gamez=2 --out " + at("bad"));
-  EXPECT_EQ(bad.status, 2) << bad.out;
-  EXPECT_NE(bad.out.find("gamez"), std::string::npos) << bad.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("learner:  W/D/L [0-9]+/[0-9]+/[0-9]+  goal difference"))) << r.out;
+  EXPECT_NE(r.out.find("hand_tuned on the same game seeds: W/D/L"), std::string::npos) << r.out;
+  const std::string games = read(dir_ / "series/games.csv");
+  EXPECT_EQ(games.rfind("game,opponent,goals_for,goals_against,goal_difference,result,cycles,striker_changes,decisions\n0,marker,", 0), 0u)
+      << games;
+  EXPECT_EQ(std::count(games.begin(), games.end(), '\n'), 4);
+  EXPECT_EQ(std::count(games.begin(), games.end(), '\n'), 4);
+  const std::string baseline = read(dir_ / "series/baseline.csv");
+  EXPECT_EQ(std::count(baseline.begin(), baseline.end(), '\n'), 4) << baseline;
+  const std::string metrics = read(dir_ / "series/metrics.csv");
+  EXPECT_NE(metrics.find(",agent1.roles,prediction,"), std::string::npos);
+  EXPECT_NE(metrics.find(",agent2.roles,td_error,"), std::string::npos);
+  EXPECT_NE(read(dir_ / "series/sim.yaml").find("roll_tau: 0.9"), std::string::npos);
+  const std::string summary = read(dir_ / "series/summary.json");
+  EXPECT_EQ(number_after(summary, "learning_agents"), 2);
+  EXPECT_NE(summary.find("\"baseline_team\": \"hand_tuned\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"bins\""), std::string::npos);
+}
+
+// Baselines are configs of the same language with no demons; a fixed strategy with demons, or
+// a learning team without them, is refused before anything runs.
+TEST_F(HordeCli, SoccerBaselinesAndTheirErrors) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/";
+  const Result fixed = run_horde("run " + soccer + "scram_3v3.yaml environment.games=2 --quiet --out " + at("scram"));
+  ASSERT_EQ(fixed.status, 0) << fixed.out;
+  EXPECT_NE(fixed.out.find("scram:  W/D/L"), std::string::npos) << fixed.out;
+  EXPECT_FALSE(fs::exists(dir_ / "scram/metrics.csv"));
+  const Result with_demons =
+      run_horde("run " + soccer + "greedy_gq_3v3.yaml environment.team=hand_tuned --quiet --out " + at("bad1"));
+  EXPECT_EQ(with_demons.status, 2) << with_demons.out;
+  EXPECT_NE(with_demons.out.find("'hand_tuned' is a fixed strategy and plays without demons"), std::string::npos)
+      << with_demons.out;
+  const Result no_demons = run_horde("check " + soccer + "hand_tuned_3v3.yaml environment.team=learner");
+  EXPECT_EQ(no_demons.status, 2) << no_demons.out;
+  EXPECT_NE(no_demons.out.find("demons: no demons declared"), std::string::npos) << no_demons.out;
 }
 
 }  // namespace
