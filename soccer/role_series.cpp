@@ -114,6 +114,11 @@ GameRecord RoleSeries::play(std::uint64_t index) {
         h.begin(steps_[k]);
       }
     });
+    if (learned_)
+      for (const AgentStep* a : deciding_) {
+        const std::size_t k = static_cast<std::size_t>(a->slot - 1);
+        learned_(k, *hordes_[k]);
+      }
     for (const AgentStep* a : deciding_)
       if (a->must_act) game_.act(a->slot, static_cast<int>(hordes_[static_cast<std::size_t>(a->slot - 1)]->action()));
   }

@@ -59,6 +59,10 @@ class RoleSeries {
   // each game), before the Hordes learn from them; for tests and tools. Null: none.
   using StepObserver = std::function<void(std::uint64_t point, std::size_t agent, const TimeStep& step)>;
   void set_observer(StepObserver observer) { observer_ = std::move(observer); }
+  // Called for each agent whose Horde has just begun an episode or learned from a step (in
+  // agent order, after the parallel part): where a run records each agent's experience.
+  using LearnedObserver = std::function<void(std::size_t agent, const Horde& horde)>;
+  void set_learned_observer(LearnedObserver observer) { learned_ = std::move(observer); }
   // RUPEE for every demon of every agent (Horde::monitor_rupee).
   void monitor_rupee() {
     for (auto& h : hordes_) h->monitor_rupee();
@@ -84,6 +88,7 @@ class RoleSeries {
   std::vector<TimeStep> steps_;                    // per agent at this decision point
   std::vector<const AgentStep*> deciding_;         // the agents reported at this point
   StepObserver observer_;
+  LearnedObserver learned_;
 };
 
 }  // namespace horde::soccer

@@ -13,6 +13,7 @@
 #include "apps/horde/interrupt.h"
 #include "apps/horde/json_writer.h"
 #include "apps/horde/run_files.h"
+#include "core/horde/experience_log.h"
 #include "core/horde/state_archive.h"
 #include "core/rng.h"
 #include "dsl/canonical_yaml.h"
@@ -144,10 +145,12 @@ struct SeriesSession {
   const soccer::SoccerRolesEnvironment& env;
   std::uint64_t config_hash = 0;
   std::unique_ptr<soccer::RoleSeries> series;  // null for a fixed strategy
+  std::vector<std::unique_ptr<ExperienceWriter>> experience;  // per agent, with run.record.trajectory
   std::vector<GameRecord> games, baseline;     // played so far
   std::vector<double> peak_rupee;              // per agent demon, the largest RUPEE at a game's end
   double seconds = 0;                          // learning time before this process (resumed runs)
   std::int64_t checkpoint_game = -1;           // games done at the last checkpoint
+  std::vector<std::uint64_t> experience_bytes, experience_records;  // per agent, at the last checkpoint
 };
 
 std::string agent_demon(const SeriesSession& s, std::size_t agent, std::size_t demon) {
@@ -242,6 +245,18 @@ void series_fields(Archive& a, SeriesSession& s, Bytes& games_bytes, Bytes& base
   a.io(games_bytes);
   a.io(baseline_bytes);
   a.io(metrics_bytes);
+  std::uint64_t recorders = s.experience.size();
+  a.io(recorders);
+  s.experience_bytes.resize(recorders);
+  s.experience_records.resize(recorders);
+  for (std::size_t k = 0; k < recorders; ++k) {
+    if (k < s.experience.size() && s.experience[k]) {  // writing: where each recording stands
+      s.experience_bytes[k] = s.experience[k]->bytes();
+      s.experience_records[k] = s.experience[k]->records();
+    }
+    a.io(s.experience_bytes[k]);
+    a.io(s.experience_records[k]);
+  }
   s.games.resize(played);
   s.baseline.resize(s.run.compare_with == "none" ? 0 : played);
 }
@@ -331,6 +346,7 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   games.bytes();
   if (baseline) baseline->bytes();
   if (metrics) metrics->flush();
+  for (auto& e : s.experience) e->flush();
   write_summary(s, status);
   s.record.set_status(status, reason, s.games.size(), s.checkpoint_game);
   const Tally all = tally(s.games, 0, s.games.size());
@@ -350,6 +366,23 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
   std::cout << "results: " << s.record.folder().string() << "\n";
   return status == "done" ? 0 : 1;
+}
+
+std::string experience_file(const SeriesSession& s, std::size_t agent) {
+  return s.record.path("experience_agent" + std::to_string(s.series->slot(agent)) + ".hxp").string();
+}
+
+// One recording per learning agent (run.record.trajectory), fed as its Horde learns; a resumed
+// run reopens them cut back to the checkpoint.
+void open_recordings(SeriesSession& s, bool resumed) {
+  if (!s.series || !s.run.record_trajectory) return;
+  for (std::size_t k = 0; k < s.series->agents(); ++k) {
+    const std::string file = experience_file(s, k);
+    s.experience.push_back(resumed ? std::make_unique<ExperienceWriter>(file, s.env.signals(), s.experience_bytes.at(k),
+                                                                        s.experience_records.at(k))
+                                   : std::make_unique<ExperienceWriter>(file, s.env.signals(), s.env.num_actions()));
+  }
+  s.series->set_learned_observer([&s](std::size_t agent, const Horde& h) { s.experience[agent]->record(h); });
 }
 
 // Refuses what a series cannot play; "" when fine.
@@ -377,11 +410,12 @@ int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings
     return 2;
   }
   const std::string yaml = print_yaml(loaded.config.spec);
-  SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0])), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, 0, -1};
+  SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0])), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
   write_run_inputs(s.record, c, loaded, yaml, run);
   s.record.write_text("sim.yaml", soccer::sim_params_yaml(env.config().sim));
   s.series = make_series(loaded, run, env);
   if (s.series) s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
+  open_recordings(s, false);
   return play_series(s, -1, -1, -1);
 }
 
@@ -390,7 +424,7 @@ int resume_role_series(const CommandLine& c, RunRecord record, LoadedHorde& load
   RunSettings run = loaded.compiled.run;
   if (c.threads) run.threads = *c.threads;
   const std::string yaml = record.read_text("config.yaml");
-  SeriesSession s{c, std::move(record), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, 0, -1};
+  SeriesSession s{c, std::move(record), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
   s.series = make_series(loaded, run, env);
   if (!s.series) throw std::runtime_error("a fixed-strategy series keeps no checkpoint; run it again");
   s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
@@ -405,6 +439,7 @@ int resume_role_series(const CommandLine& c, RunRecord record, LoadedHorde& load
     played = s.games.size();
   }
   in.finish();
+  open_recordings(s, true);
   s.games = read_games(s.record.path("games.csv"), played);
   if (s.run.compare_with != "none") s.baseline = read_games(s.record.path("baseline.csv"), played);
   s.checkpoint_game = static_cast<std::int64_t>(played);

@@ -54,7 +54,7 @@ EnvironmentTable& table() {
              o.step_limit = static_cast<std::size_t>(p.integer("step_limit"));
              return std::make_unique<ContinuousGridWorld>(o);
            }});
-    ParamSpec file = typed_param("file", ParamSpec::Type::text, "the experience file a run recorded (`run.record`)", true);
+    ParamSpec file = typed_param("file", ParamSpec::Type::text, "the experience file a run recorded (`run.record.trajectory: true`)", true);
     e.add({"replay", "replays recorded experience (signals, actions, π_b) so demons learn offline", {file},
            [](const Params& p) -> std::unique_ptr<Environment> {
              return std::make_unique<ReplayEnvironment>(p.text("file"));

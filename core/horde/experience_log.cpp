@@ -10,7 +10,7 @@ namespace horde {
 namespace {
 
 constexpr std::array<char, 8> kMagic = {'H', 'O', 'R', 'D', 'E', 'X', 'P', '1'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2 adds the signals' declared ranges; 1 is still read
 
 template <class T>
 void put(std::ofstream& out, const T& value) {
@@ -31,6 +31,14 @@ ExperienceWriter::ExperienceWriter(const std::string& path, const SignalTable& s
   for (const auto& name : signals.names()) {
     put(out_, static_cast<std::uint32_t>(name.size()));
     out_.write(name.data(), static_cast<std::streamsize>(name.size()));
+  }
+  for (std::size_t k = 0; k < signals.size(); ++k) {
+    const std::optional<SignalRange> range = signals.range(k);
+    put(out_, static_cast<std::uint8_t>(range ? 1 : 0));
+    if (range) {
+      put(out_, range->min);
+      put(out_, range->max);
+    }
   }
 }
 
@@ -80,6 +88,9 @@ void ExperienceWriter::record(const Horde& horde) {
   const TimeStep& last = horde.last_step();
   if (horde.episode_ended()) {
     write_step(StepType::last, last.reward, last.discount, env_signals(horde.arrived_signals()), nullptr, 0);
+    // A self-driven Horde has already begun the next episode; one driven from outside waits for begin().
+    if (!horde.driven_externally()) write_step(StepType::first, 0, 1, env_signals(horde.signals()), &action, prob);
+  } else if (horde.episode_steps() == 0) {  // driven from outside: begin() opened an episode
     write_step(StepType::first, 0, 1, env_signals(horde.signals()), &action, prob);
   } else {
     write_step(StepType::mid, last.reward, last.discount, env_signals(horde.signals()), &action, prob);
@@ -89,7 +100,7 @@ void ExperienceWriter::record(const Horde& horde) {
 void ExperienceWriter::flush() { out_.flush(); }
 
 ReplayEnvironment::Opened ReplayEnvironment::open(const std::string& path) {
-  Opened o{std::ifstream(path, std::ios::binary), {}, 0};
+  Opened o{std::ifstream(path, std::ios::binary), {}, {}, 0};
   std::ifstream& in = o.in;
   if (!in) throw ExperienceFileError(path + ": cannot open the experience file");
   auto bad = [&](const std::string& what) {
@@ -101,9 +112,9 @@ ReplayEnvironment::Opened ReplayEnvironment::open(const std::string& path) {
   std::uint32_t version = 0, actions = 0, count = 0;
   in.read(reinterpret_cast<char*>(&version), 4);
   if (!in) throw ExperienceFileError(path + ": byte 8: truncated header");
-  if (version != kVersion)
+  if (version != 1 && version != kVersion)
     throw ExperienceFileError(path + ": byte 8: unsupported format version " + std::to_string(version) +
-                              " (this build reads version 1)");
+                              " (this build reads versions 1 and 2)");
   in.read(reinterpret_cast<char*>(&actions), 4);
   in.read(reinterpret_cast<char*>(&count), 4);
   if (!in) throw ExperienceFileError(path + ": byte 12: truncated header");
@@ -118,6 +129,19 @@ ReplayEnvironment::Opened ReplayEnvironment::open(const std::string& path) {
     if (!in) throw bad("truncated signal name " + std::to_string(k));
     o.signals.push_back(std::move(name));
   }
+  o.ranges.assign(count, std::nullopt);
+  for (std::uint32_t k = 0; version >= 2 && k < count; ++k) {
+    std::uint8_t has = 0;
+    in.read(reinterpret_cast<char*>(&has), 1);
+    if (!in || has > 1) throw bad("bad range flag of signal " + std::to_string(k));
+    if (!has) continue;
+    SignalRange r;
+    in.read(reinterpret_cast<char*>(&r.min), 8);
+    in.read(reinterpret_cast<char*>(&r.max), 8);
+    if (!in) throw bad("truncated range of signal " + std::to_string(k));
+    if (!(r.min < r.max)) throw bad("empty range of signal " + std::to_string(k));
+    o.ranges[k] = r;
+  }
   o.actions = actions;
   return o;
 }
@@ -125,7 +149,9 @@ ReplayEnvironment::Opened ReplayEnvironment::open(const std::string& path) {
 ReplayEnvironment::ReplayEnvironment(const std::string& path) : ReplayEnvironment(path, open(path)) {}
 
 ReplayEnvironment::ReplayEnvironment(const std::string& path, Opened opened)
-    : Environment("replay", SignalTable(opened.signals), opened.actions, 0), path_(path), in_(std::move(opened.in)) {}
+    : Environment("replay", SignalTable(opened.signals, opened.ranges), opened.actions, 0),
+      path_(path),
+      in_(std::move(opened.in)) {}
 
 void ReplayEnvironment::fail(const std::string& what) {
   throw ExperienceFileError(path_ + ": byte " + std::to_string(static_cast<long long>(in_.tellg())) + ": " + what);

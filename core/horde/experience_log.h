@@ -35,8 +35,9 @@ class ExperienceWriter {
   // Reopens a file this writer made, cut back to its first `bytes` (which hold `records`
   // time steps): a resumed run continues the recording of its checkpoint.
   ExperienceWriter(const std::string& path, const SignalTable& signals, std::uint64_t bytes, std::uint64_t records);
-  // Writes the Horde's current state: call after Horde::start() and after every Horde::step().
-  // After a step that ended an episode it writes the terminal step, then the new first step.
+  // Writes the Horde's current state: call after Horde::start() and after every Horde::step()
+  // (driven from outside: after every begin() and step(ts)). After a step that ended an episode
+  // it writes the terminal step, then (self-driven) the new first step.
   void record(const Horde& horde);
   void flush();                                          // pushes buffered bytes to the file
   std::uint64_t records() const noexcept { return records_; }  // time steps written
@@ -63,6 +64,7 @@ class ReplayEnvironment final : public Environment, public ActionSource {
   struct Opened {  // the file, positioned after its header
     std::ifstream in;
     std::vector<std::string> signals;
+    std::vector<std::optional<SignalRange>> ranges;  // declared ranges (version 2), else none
     std::size_t actions;
   };
   static Opened open(const std::string& path);

@@ -68,6 +68,7 @@ class Horde {
   void begin(const TimeStep& first);
   void step(const TimeStep& ts);
   bool in_episode() const noexcept { return started_ && !episode_ended_; }  // step(ts) may be called
+  bool driven_externally() const noexcept { return env_ == nullptr; }      // built without an environment
 
   std::uint64_t steps() const noexcept { return steps_; }        // transitions so far
   std::uint64_t episodes() const noexcept { return episodes_; }  // episodes finished

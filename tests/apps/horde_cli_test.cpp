@@ -173,6 +173,30 @@ TEST_F(HordeCli, SoccerSeriesKeepsGamesBaselineAndAgentMetrics) {
   EXPECT_NE(summary.find("\"bins\""), std::string::npos);
 }
 
+// Offline (paper §6): each learning agent's experience, recorded during a series, relearned
+// by the replay environment with the same demons gives that agent's predictions bit for bit.
+TEST_F(HordeCli, SoccerExperienceRelearnedOfflineIsBitIdentical) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
+  const Result online = run_horde("run " + soccer + " environment.games=2 run.record.trajectory=true --quiet --out " + at("online"));
+  ASSERT_EQ(online.status, 0) << online.out;
+  const std::string summary = read(dir_ / "online/summary.json");
+  for (int slot : {1, 2}) {
+    const std::string file = at("online") + "/experience_agent" + std::to_string(slot) + ".hxp";
+    const std::string out = at("offline" + std::to_string(slot));
+    const Result offline = run_horde("run " + soccer + " '~environment' '+environment={type: replay, file: " + file +
+                                     "}' --quiet --out " + out);
+    ASSERT_EQ(offline.status, 0) << offline.out;
+    // The agent's entry in the series summary: its role demon's last prediction, δ and UDE.
+    const std::size_t agent = summary.find("\"slot\": " + std::to_string(slot));
+    ASSERT_NE(agent, std::string::npos) << summary;
+    const std::string replayed = read(fs::path(out) / "summary.json");
+    for (const char* key : {"prediction", "td_error", "ude"})
+      EXPECT_EQ(number_after(summary.substr(agent), key), number_after(replayed.substr(replayed.find("\"demons\"")), key))
+          << "agent " << slot << ", " << key;
+    EXPECT_EQ(number_after(summary.substr(agent), "decisions"), number_after(replayed, "steps"));
+  }
+}
+
 // Baselines are configs of the same language with no demons; a fixed strategy with demons, or
 // a learning team without them, is refused before anything runs.
 TEST_F(HordeCli, SoccerBaselinesAndTheirErrors) {

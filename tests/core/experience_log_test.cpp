@@ -116,7 +116,8 @@ TEST(ExperienceLog, RejectsTruncatedRecordsAndBadActions) {
   }
   const auto size = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, size - 5);
-  const std::string header_bytes = std::to_string(8 + 4 * 3 + (4 + 8) + (4 + 8));  // magic, 3 u32, 2 names
+  // magic, 3 u32, 2 names, 2 range flags (Mountain Car declares no ranges)
+  const std::string header_bytes = std::to_string(8 + 4 * 3 + (4 + 8) + (4 + 8) + 2);
   const std::string first_record = std::to_string(std::stoi(header_bytes) + 1 + 16 + 16 + 12);
   EXPECT_EQ(message_of(path), path + ": byte " + first_record + ": truncated record (action, behaviour probability)");
   // An action the recording's environment does not have.
@@ -139,4 +140,19 @@ TEST(ExperienceLog, RejectsTruncatedRecordsAndBadActions) {
 }
 
 }  // namespace
+// Version 2 keeps each signal's declared range, so that a tile coder relying on the ranges
+// (soccer_roles' state variables) is built the same offline as online.
+TEST(ExperienceLog, DeclaredRangesAreReplayed) {
+  const std::string path = temp_path("ranges.hxp");
+  const SignalTable signals({"angle", "count"}, {SignalRange{-1.5, 1.5}, std::nullopt});
+  { ExperienceWriter writer(path, signals, 2); }
+  ReplayEnvironment replay(path);
+  ASSERT_EQ(replay.signals().names(), signals.names());
+  ASSERT_TRUE(replay.signals().range(0).has_value());
+  EXPECT_EQ(replay.signals().range(0)->min, -1.5);
+  EXPECT_EQ(replay.signals().range(0)->max, 1.5);
+  EXPECT_FALSE(replay.signals().range(1).has_value());
+  std::remove(path.c_str());
+}
+
 }  // namespace horde
