@@ -71,14 +71,19 @@ void RoleSeries::observe(const AgentStep& a, std::uint64_t game, std::vector<dou
   set(AgentSignal::game, static_cast<double>(game));
 }
 
-GameRecord RoleSeries::play(std::uint64_t index) {
+GameRecord RoleSeries::play(std::uint64_t index) { return play(index, true); }
+
+GameRecord RoleSeries::play_frozen(std::uint64_t index) { return play(index, false); }
+
+GameRecord RoleSeries::play(std::uint64_t index, bool learning) {
   const RoleSeriesConfig& c = env_.config();
   GameRecord record;
   record.game = index;
   record.opponent = c.opponent(index);
   game_.start_game(index, record.opponent);
   for (const auto& h : hordes_)
-    if (h->in_episode()) throw std::logic_error("RoleSeries: an agent's decision is still open at a game's start");
+    if (learning && h->in_episode())
+      throw std::logic_error("RoleSeries: an agent's decision is still open at a game's start");
   bool more = true;
   for (std::uint64_t point = 0; more; ++point) {
     more = game_.advance();
@@ -102,6 +107,13 @@ GameRecord RoleSeries::play(std::uint64_t index) {
       record.decisions += a.must_act ? 1 : 0;
       deciding_.push_back(&a);
       if (observer_) observer_(point, k, ts);
+    }
+    if (!learning) {
+      for (const AgentStep* a : deciding_) {
+        const std::size_t k = static_cast<std::size_t>(a->slot - 1);
+        if (a->must_act) game_.act(a->slot, static_cast<int>(hordes_[k]->most_likely_action(steps_[k])));
+      }
+      continue;
     }
     pool_.run(deciding_.size(), [&](std::size_t i) {
       const AgentStep& a = *deciding_[i];

@@ -54,6 +54,9 @@ class RoleSeries {
 
   // Plays game `index` of the series, every learning agent learning from its decisions.
   GameRecord play(std::uint64_t index);
+  // Plays game `index` with the learned policies frozen: each agent takes the role its
+  // behaviour finds most likely (no exploration, no learning; Horde::most_likely_action).
+  GameRecord play_frozen(std::uint64_t index);
 
   // Called with every time step an agent's Horde is handed (decision point p counts from 0 in
   // each game), before the Hordes learn from them; for tests and tools. Null: none.
@@ -77,6 +80,7 @@ class RoleSeries {
 
  private:
   void observe(const AgentStep& step, std::uint64_t game, std::vector<double>& out) const;
+  GameRecord play(std::uint64_t index, bool learning);
 
   const SoccerRolesEnvironment& env_;
   const HordeModel& model_;

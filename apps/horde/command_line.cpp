@@ -5,7 +5,7 @@
 namespace horde {
 namespace {
 
-const std::vector<std::string> kCommands = {"run", "check", "print-config", "diff", "list", "help"};
+const std::vector<std::string> kCommands = {"run", "evaluate", "check", "print-config", "diff", "list", "help"};
 
 bool is_override(const std::string& arg) {
   if (arg.empty()) return false;
@@ -35,6 +35,9 @@ std::string usage() {
          "                         learn every demon of CONFIG; results in runs/<config>/<time>/ (or --out)\n"
          "  run --resume DIR [--threads N] [--quiet]\n"
          "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"
+         "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
+         "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
+         "                         held-out games (default 100 from game 1000000) beside its baseline\n"
          "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
          "  print-config CONFIG [overrides] [--provenance]\n"
          "                         the resolved config as canonical YAML (with the origin of every value)\n"
@@ -52,7 +55,8 @@ CommandLine parse_command_line(int argc, char** argv) {
   c.command = argv[1];
   if (c.command == "--help" || c.command == "-h") c.command = "help";
   if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
-    throw UsageError("unknown command '" + c.command + "' (expected one of: run, check, print-config, diff, list, help)");
+    throw UsageError("unknown command '" + c.command +
+                     "' (expected one of: run, evaluate, check, print-config, diff, list, help)");
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -68,6 +72,10 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.resume = value("--resume");
     } else if (flag_is("--threads")) {
       c.threads = parse_count("--threads", value("--threads"));
+    } else if (flag_is("--games")) {
+      c.games = parse_count("--games", value("--games"));
+    } else if (flag_is("--first-game")) {
+      c.first_game = parse_count("--first-game", value("--first-game"));
     } else if (arg == "--provenance") {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
@@ -91,6 +99,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw UsageError("run --resume DIR: overrides are not allowed (the run continues with the config recorded in DIR), got '" +
                        c.overrides[0] + "'");
   }
+  if ((c.games || c.first_game) && c.command != "evaluate") throw UsageError("--games and --first-game go with evaluate");
+  if (c.command == "evaluate" && (c.positional.size() != 1 || !c.overrides.empty()))
+    throw UsageError("evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides");
   const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";
   if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty()))
     throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));

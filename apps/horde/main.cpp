@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (c.command == "run") return run_command(c);
+    if (c.command == "evaluate") return evaluate_command(c);
     if (c.command == "check") return check_command(c);
     if (c.command == "print-config") return print_config_command(c);
     if (c.command == "diff") return diff_command(c);

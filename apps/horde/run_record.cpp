@@ -48,6 +48,15 @@ RunRecord RunRecord::reopen(const std::string& folder) {
   return record;
 }
 
+RunRecord RunRecord::open_finished(const std::string& folder) {
+  if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such run folder");
+  RunRecord record{fs::path(folder)};
+  if (!fs::exists(record.checkpoint_file()))
+    throw std::runtime_error(folder + ": no learned weights to evaluate (" + record.checkpoint_file().string() +
+                             " is missing: the run needs run.checkpoint_every > 0)");
+  return record;
+}
+
 std::string RunRecord::read_text(const std::string& name) const {
   std::ifstream in(path(name), std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

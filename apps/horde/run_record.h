@@ -20,6 +20,9 @@ class RunRecord {
   // Reopens an existing run folder for --resume: std::runtime_error when it is missing, its
   // status is "done", or it holds no checkpoint (checkpoint_file()).
   static RunRecord reopen(const std::string& folder);
+  // An existing run folder whatever its status, to read (`horde evaluate`): std::runtime_error
+  // when it is missing or holds no checkpoint.
+  static RunRecord open_finished(const std::string& folder);
 
   const std::filesystem::path& folder() const noexcept { return folder_; }
   std::filesystem::path path(const std::string& name) const { return folder_ / name; }

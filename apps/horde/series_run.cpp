@@ -13,6 +13,7 @@
 #include "apps/horde/interrupt.h"
 #include "apps/horde/json_writer.h"
 #include "apps/horde/run_files.h"
+#include "apps/horde/series_records.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/state_archive.h"
 #include "core/rng.h"
@@ -24,90 +25,6 @@ namespace horde {
 namespace {
 
 using soccer::GameRecord;
-
-constexpr const char* kGamesHeader = "game,opponent,goals_for,goals_against,goal_difference,result,cycles,striker_changes,decisions\n";
-
-// An append-only CSV file that a resumed run cuts back to a checkpoint's offset.
-class CsvFile {
- public:
-  CsvFile(const std::filesystem::path& file, const char* header, std::int64_t keep_bytes = -1) : file_(file) {
-    if (keep_bytes >= 0) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(keep_bytes));
-    out_.open(file, keep_bytes >= 0 ? std::ios::app : std::ios::trunc);
-    if (!out_) throw std::runtime_error(file.string() + ": cannot write");
-    if (keep_bytes < 0) out_ << header;
-  }
-  void row(const GameRecord& g) {
-    out_ << g.game << ',' << g.opponent << ',' << g.goals_for << ',' << g.goals_against << ',' << g.difference() << ','
-         << g.result() << ',' << g.cycles << ',' << g.striker_changes << ',' << g.decisions << '\n';
-    if (!out_) throw std::runtime_error(file_.string() + ": write failed");
-  }
-  std::uint64_t bytes() {
-    out_.flush();
-    return std::filesystem::file_size(file_);
-  }
-
- private:
-  std::filesystem::path file_;
-  std::ofstream out_;
-};
-
-// W/D/L and the goal difference's mean and sample sd over a range of games.
-struct Tally {
-  int wins = 0, draws = 0, losses = 0;
-  double mean = 0, sd = 0, goals_for = 0, goals_against = 0;
-  int games() const { return wins + draws + losses; }
-};
-
-Tally tally(const std::vector<GameRecord>& games, std::size_t begin, std::size_t end) {
-  Tally t;
-  double sum = 0, ss = 0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const int d = games[k].difference();
-    (d > 0 ? t.wins : d == 0 ? t.draws : t.losses)++;
-    sum += d;
-    t.goals_for += games[k].goals_for;
-    t.goals_against += games[k].goals_against;
-  }
-  const double n = static_cast<double>(end - begin);
-  if (n == 0) return t;
-  t.mean = sum / n;
-  for (std::size_t k = begin; k < end; ++k) ss += (games[k].difference() - t.mean) * (games[k].difference() - t.mean);
-  t.sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0;
-  t.goals_for /= n;
-  t.goals_against /= n;
-  return t;
-}
-
-void write_tally(JsonWriter& json, const Tally& t) {
-  json.field("games", t.games())
-      .field("wins", t.wins)
-      .field("draws", t.draws)
-      .field("losses", t.losses)
-      .field("mean_goal_difference", t.mean)
-      .field("sd_goal_difference", t.sd)
-      .field("mean_goals_for", t.goals_for)
-      .field("mean_goals_against", t.goals_against);
-}
-
-// The series as JSON: the whole, then per bin of `bin` games.
-void write_series(JsonWriter& json, const std::vector<GameRecord>& games, std::size_t bin) {
-  json.begin_object();
-  write_tally(json, tally(games, 0, games.size()));
-  json.key("bins").begin_array();
-  for (std::size_t b = 0; b < games.size(); b += bin) {
-    json.begin_object().field("first_game", static_cast<std::uint64_t>(b));
-    write_tally(json, tally(games, b, std::min(games.size(), b + bin)));
-    json.end_object();
-  }
-  json.end_array().end_object();
-}
-
-std::string format_tally(const Tally& t) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "W/D/L %d/%d/%d  goal difference %+.2f +- %.2f (goals %.2f : %.2f, %d games)", t.wins,
-                t.draws, t.losses, t.mean, t.sd, t.goals_for, t.goals_against, t.games());
-  return buf;
-}
 
 // One line per game on a terminal (redrawn), every tenth of the series otherwise.
 class SeriesProgress {
@@ -261,31 +178,6 @@ void series_fields(Archive& a, SeriesSession& s, Bytes& games_bytes, Bytes& base
   s.baseline.resize(s.run.compare_with == "none" ? 0 : played);
 }
 
-std::vector<GameRecord> read_games(const std::filesystem::path& file, std::size_t count) {
-  std::ifstream in(file);
-  std::vector<GameRecord> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (out.size() < count && std::getline(in, line)) {
-    std::istringstream row(line);
-    GameRecord g;
-    std::string field;
-    std::vector<std::string> f;
-    while (std::getline(row, field, ',')) f.push_back(field);
-    if (f.size() != 9) throw std::runtime_error(file.string() + ": a row of " + std::to_string(f.size()) + " fields");
-    g.game = std::stoull(f[0]);
-    g.opponent = f[1];
-    g.goals_for = std::stoi(f[2]);
-    g.goals_against = std::stoi(f[3]);
-    g.cycles = std::stoi(f[6]);
-    g.striker_changes = std::stoi(f[7]);
-    g.decisions = std::stoi(f[8]);
-    out.push_back(g);
-  }
-  if (out.size() != count) throw std::runtime_error(file.string() + ": fewer games than the checkpoint counts");
-  return out;
-}
-
 int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baseline_bytes, std::int64_t metrics_bytes) {
   const soccer::RoleSeriesConfig& c = s.env.config();
   const bool resumed = games_bytes >= 0;
@@ -342,6 +234,16 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
     reason = e.what();
   }
   progress.finish();
+  // The learned weights stay with a finished series (for `horde evaluate`) when it checkpoints.
+  if (status == "done" && s.series && s.run.checkpoint_every > 0 &&
+      s.checkpoint_game != static_cast<std::int64_t>(s.games.size())) {
+    try {
+      checkpoint();
+    } catch (const std::exception& e) {
+      status = "failed";
+      reason = std::string("the final checkpoint: ") + e.what();
+    }
+  }
   s.seconds = elapsed();
   games.bytes();
   if (baseline) baseline->bytes();

@@ -450,6 +450,16 @@ void Horde::step(const TimeStep& ts) {
   choose_action();
 }
 
+Index Horde::most_likely_action(const TimeStep& ts) {
+  check_observation(ts);
+  observe(ts, next_signals_);  // the next-state scratch: S_t and its policies stay as they were
+  encode(next_signals_, next_features_);
+  evaluate_policies(next_signals_, next_features_, next_probs_);
+  const std::size_t A = model_.actions();
+  const Real* pb = next_probs_.data() + static_cast<std::size_t>(model_.behaviour()) * A;
+  return static_cast<Index>(std::max_element(pb, pb + A) - pb);
+}
+
 Real Horde::predict(Index demon) const {
   const CompiledDemon& d = model_.demons()[demon];
   const SparseVector& phi = features_[d.features];

@@ -67,6 +67,10 @@ class Horde {
   // begin(). The self-driven step() is exactly step(env.step(action())) plus begin(env.reset()).
   void begin(const TimeStep& first);
   void step(const TimeStep& ts);
+  // Frozen: the action the behaviour policy finds most likely at the time step's state (the
+  // greedy action of an ε-greedy controller; ties to the lowest action), with no learning, no
+  // random draw and S_t, A_t untouched. For evaluating a learned policy on held-out games.
+  Index most_likely_action(const TimeStep& ts);
   bool in_episode() const noexcept { return started_ && !episode_ended_; }  // step(ts) may be called
   bool driven_externally() const noexcept { return env_ == nullptr; }      // built without an environment
 

@@ -197,6 +197,31 @@ TEST_F(HordeCli, SoccerExperienceRelearnedOfflineIsBitIdentical) {
   }
 }
 
+// horde evaluate: the learned roles of a finished series, frozen, on held-out games beside the
+// baseline on the same seeds; a folder without weights or that is no series is refused.
+TEST_F(HordeCli, EvaluateFreezesTheLearnedRolesOnHeldOutGames) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
+  ASSERT_EQ(run_horde("run " + soccer + " environment.games=2 run.checkpoint_every=5 --quiet --out " + at("trained")).status, 0);
+  const Result r = run_horde("evaluate " + at("trained") + " --games 2 --first-game 500");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("games 500..501"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("advantage per game: "), std::string::npos) << r.out;
+  const std::string games = read(dir_ / "trained/evaluation/games.csv");
+  EXPECT_NE(games.find("\n500,marker,"), std::string::npos) << games;
+  EXPECT_NE(games.find("\n501,marker,"), std::string::npos) << games;
+  EXPECT_NE(read(dir_ / "trained/evaluation/summary.json").find("\"ci95_low\""), std::string::npos);
+  const Result again = run_horde("evaluate " + at("trained") + " --games 2 --first-game 500 --out " + at("again"));
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(read(dir_ / "again/games.csv"), games);  // deterministic
+
+  ASSERT_EQ(run_horde("run " + soccer + " environment.games=1 --quiet --out " + at("no_weights")).status, 0);
+  const Result none = run_horde("evaluate " + at("no_weights"));
+  EXPECT_EQ(none.status, 1) << none.out;
+  EXPECT_NE(none.out.find("no learned weights to evaluate"), std::string::npos) << none.out;
+  const Result usage = run_horde("evaluate " + at("trained") + " environment.games=3");
+  EXPECT_EQ(usage.status, 2) << usage.out;
+}
+
 // Baselines are configs of the same language with no demons; a fixed strategy with demons, or
 // a learning team without them, is refused before anything runs.
 TEST_F(HordeCli, SoccerBaselinesAndTheirErrors) {

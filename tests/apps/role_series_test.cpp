@@ -164,6 +164,20 @@ TEST(RoleSeries, WeightsPersistAcrossGames) {
   EXPECT_GT(differing, 100);
 }
 
+// Evaluation: the learned policy frozen. Playing held-out games changes no weight and no
+// counter, and the same game played twice gives the same result (no random draw).
+TEST(RoleSeries, FrozenPlayLearnsNothing) {
+  const SoccerConfig c("greedy_gq_3v3.yaml");
+  auto series = c.series(), copy = c.series();
+  series->play(0);
+  copy->play(0);
+  const GameRecord a = series->play_frozen(1000000);
+  const GameRecord b = series->play_frozen(1000000);
+  EXPECT_TRUE(same_games(a, b));
+  EXPECT_GT(a.decisions, 100);
+  expect_same_learning(*series, *copy);  // nothing moved
+}
+
 TEST(RoleSeries, ResultsDoNotDependOnTheThreadCount) {
   const SoccerConfig c("horde_5v5.yaml");  // 4 agents, each a role demon and 300 predictions
   auto one = c.series(1), two = c.series(2);

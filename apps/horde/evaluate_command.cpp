@@ -1,0 +1,118 @@
+// horde evaluate RUN_DIR: a finished (or checkpointed) soccer series' learned role policies,
+// frozen (no exploration, no learning), played on held-out game seeds beside the baseline on
+// the same seeds. Writes games.csv, baseline.csv and summary.json (each side's tally and the
+// paired goal-difference advantage with its 95 % confidence interval) into RUN_DIR/evaluation
+// (or --out), and prints them.
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "apps/horde/commands.h"
+#include "apps/horde/json_writer.h"
+#include "apps/horde/recorded_config.h"
+#include "apps/horde/series_records.h"
+#include "core/horde/state_archive.h"
+#include "core/rng.h"
+#include "soccer/role_series.h"
+
+namespace horde {
+namespace {
+
+constexpr std::size_t kDefaultGames = 100;
+constexpr std::size_t kHeldOutFirstGame = 1000000;  // far beyond any training series
+
+// The two-sided 95 % quantile of Student's t with `df` degrees of freedom (Cornish-Fisher
+// expansion around the normal's 1.96; within 0.5 % of the table from df = 3 on).
+double t95(double df) {
+  const double z = 1.959963985;
+  const double z3 = z * z * z, z5 = z3 * z * z;
+  return z + (z3 + z) / (4 * df) + (5 * z5 + 16 * z3 + 3 * z) / (96 * df * df);
+}
+
+// Mean of ours − theirs per game with the half-width of its 95 % CI.
+struct Advantage {
+  double mean = 0, half_width = 0;
+  std::size_t n = 0;
+};
+
+Advantage paired_advantage(const std::vector<soccer::GameRecord>& ours, const std::vector<soccer::GameRecord>& theirs) {
+  Advantage a;
+  a.n = ours.size();
+  if (a.n == 0) return a;
+  std::vector<double> d;
+  for (std::size_t k = 0; k < a.n; ++k) d.push_back(ours[k].difference() - theirs[k].difference());
+  for (double x : d) a.mean += x / static_cast<double>(a.n);
+  if (a.n < 2) return a;
+  double ss = 0;
+  for (double x : d) ss += (x - a.mean) * (x - a.mean);
+  const double sd = std::sqrt(ss / static_cast<double>(a.n - 1));
+  a.half_width = t95(static_cast<double>(a.n - 1)) * sd / std::sqrt(static_cast<double>(a.n));
+  return a;
+}
+
+const soccer::SoccerRolesEnvironment& soccer_series(const LoadedHorde& loaded, const std::string& folder) {
+  const auto* env = dynamic_cast<const soccer::SoccerRolesEnvironment*>(loaded.compiled.environment.get());
+  if (!env || !env->config().learning() || !loaded.compiled.model)
+    throw UsageError("evaluate: " + folder + " is not a learning soccer_roles series (environment.team: learner)");
+  return *env;
+}
+
+}  // namespace
+
+int evaluate_command(const CommandLine& c) {
+  const std::string& folder = c.positional[0];
+  const RunRecord trained = RunRecord::open_finished(folder);
+  const std::string yaml = trained.read_text("config.yaml");
+  LoadedHorde loaded = load_recorded_config(trained, yaml);
+  const soccer::SoccerRolesEnvironment& env = soccer_series(loaded, folder);
+  const RunSettings& run = loaded.compiled.run;
+  soccer::RoleSeries series(env, *loaded.compiled.model, run.seed, c.threads.value_or(1));
+  {
+    StateReader in(trained.checkpoint_file(), hash_name(yaml));
+    series.load(in);  // the agents' Hordes; the series' own fields that follow are not needed
+  }
+  const std::size_t games = c.games.value_or(kDefaultGames);
+  const std::size_t first = c.first_game.value_or(kHeldOutFirstGame);
+  const std::string baseline_team = run.compare_with == "none" ? "hand_tuned" : run.compare_with;
+  const RunRecord out(c.out.empty() ? (trained.folder() / "evaluation").string() : c.out, "evaluation");
+  CsvFile ours_csv(out.path("games.csv"), kGamesHeader), theirs_csv(out.path("baseline.csv"), kGamesHeader);
+  std::vector<soccer::GameRecord> ours, theirs;
+  for (std::size_t g = first; g < first + games; ++g) {
+    ours.push_back(series.play_frozen(g));
+    theirs.push_back(soccer::play_fixed_game(env.config(), baseline_team, run.seed, g));
+    ours_csv.row(ours.back());
+    theirs_csv.row(theirs.back());
+  }
+  ours_csv.bytes();
+  theirs_csv.bytes();
+  const Advantage adv = paired_advantage(ours, theirs);
+  std::ostringstream text;
+  JsonWriter json(text);
+  json.begin_object()
+      .field("trained", trained.folder().string())
+      .field("first_game", static_cast<std::uint64_t>(first))
+      .field("games", static_cast<std::uint64_t>(games))
+      .field("baseline_team", baseline_team)
+      .key("learned");
+  write_series(json, ours, games);
+  json.key("baseline");
+  write_series(json, theirs, games);
+  json.key("advantage")
+      .begin_object()
+      .field("mean_goal_difference", adv.mean)
+      .field("ci95_low", adv.mean - adv.half_width)
+      .field("ci95_high", adv.mean + adv.half_width)
+      .end_object()
+      .end_object();
+  out.write_text("summary.json", text.str());
+  std::cout << "evaluation of " << folder << " (frozen, no exploration), games " << first << ".." << first + games - 1
+            << ":\n  learned:     " << format_tally(tally(ours, 0, ours.size())) << "\n  " << baseline_team
+            << ": " << format_tally(tally(theirs, 0, theirs.size())) << "\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "  advantage per game: %+.2f goals, 95 %% CI [%+.2f, %+.2f]\n", adv.mean,
+                adv.mean - adv.half_width, adv.mean + adv.half_width);
+  std::cout << line << "results: " << out.folder().string() << "\n";
+  return 0;
+}
+
+}  // namespace horde
