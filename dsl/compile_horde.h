@@ -34,6 +34,7 @@ struct RunSettings {
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
   std::string compare_with = "none";   // soccer_roles: the baseline played on the same game seeds
   std::uint64_t bin_games = 20;        // soccer_roles: games per bin of the summary
+  bool plot = false;                   // write learning_curve.png at the end
 };
 
 struct CompiledHorde {

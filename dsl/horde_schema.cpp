@@ -71,6 +71,8 @@ Schema run_schema() {
                 "soccer_roles: also play this strategy on the same game seeds and report it beside ours"),
       defaulted("bin_games", Schema::integer().at_least(1), Spec::integer(20),
                 "soccer_roles: games per bin of the summary's learning curve"),
+      defaulted("plot", Schema::boolean(), Spec::boolean(false),
+                "write learning_curve.png into the run folder at the end (gnuplot; as `horde plot`)"),
   });
   return run.then([](Spec& value, const KeyPath& path, ValidationContext& context) {
     if (value.find("steps")->as_int() == 0 && value.find("episodes")->as_int() == 0) {

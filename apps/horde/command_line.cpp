@@ -5,7 +5,7 @@
 namespace horde {
 namespace {
 
-const std::vector<std::string> kCommands = {"run", "evaluate", "check", "print-config", "diff", "list", "help"};
+const std::vector<std::string> kCommands = {"run", "evaluate", "plot", "check", "print-config", "diff", "list", "help"};
 
 bool is_override(const std::string& arg) {
   if (arg.empty()) return false;
@@ -38,6 +38,9 @@ std::string usage() {
          "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
          "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
          "                         held-out games (default 100 from game 1000000) beside its baseline\n"
+         "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
+         "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
+         "                         bin beside its baseline, else a metrics.csv metric per demon; runs overlaid\n"
          "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
          "  print-config CONFIG [overrides] [--provenance]\n"
          "                         the resolved config as canonical YAML (with the origin of every value)\n"
@@ -56,7 +59,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (c.command == "--help" || c.command == "-h") c.command = "help";
   if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
     throw UsageError("unknown command '" + c.command +
-                     "' (expected one of: run, evaluate, check, print-config, diff, list, help)");
+                     "' (expected one of: run, evaluate, plot, check, print-config, diff, list, help)");
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -72,6 +75,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.resume = value("--resume");
     } else if (flag_is("--threads")) {
       c.threads = parse_count("--threads", value("--threads"));
+    } else if (flag_is("--metric")) {
+      c.metric = value("--metric");
     } else if (flag_is("--games")) {
       c.games = parse_count("--games", value("--games"));
     } else if (flag_is("--first-game")) {
@@ -99,6 +104,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw UsageError("run --resume DIR: overrides are not allowed (the run continues with the config recorded in DIR), got '" +
                        c.overrides[0] + "'");
   }
+  if (!c.metric.empty() && c.command != "plot") throw UsageError("--metric goes with plot");
+  if (c.command == "plot" && (c.positional.empty() || !c.overrides.empty()))
+    throw UsageError("plot: expected one or more RUN_DIRs and no overrides");
   if ((c.games || c.first_game) && c.command != "evaluate") throw UsageError("--games and --first-game go with evaluate");
   if (c.command == "evaluate" && (c.positional.size() != 1 || !c.overrides.empty()))
     throw UsageError("evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides");

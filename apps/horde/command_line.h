@@ -16,7 +16,7 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string command;                 // run, evaluate, check, print-config, diff, list, help
+  std::string command;                 // run, evaluate, plot, check, print-config, diff, list, help
   std::vector<std::string> positional; // config paths (diff: two), list: a section
   std::vector<std::string> overrides;  // in command-line order
   std::string out;                     // --out DIR
@@ -26,6 +26,7 @@ struct CommandLine {
   bool quiet = false;                  // --quiet: no progress on stderr
   std::optional<std::size_t> games;    // evaluate --games N
   std::optional<std::size_t> first_game;  // evaluate --first-game G
+  std::string metric;                  // plot --metric NAME
 };
 
 // Parses argv[1..]; UsageError on a bad command line.

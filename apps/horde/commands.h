@@ -10,6 +10,7 @@ namespace horde {
 
 int run_command(const CommandLine& c);           // horde run
 int evaluate_command(const CommandLine& c);      // horde evaluate
+int plot_command(const CommandLine& c);          // horde plot
 int check_command(const CommandLine& c);         // horde check
 int print_config_command(const CommandLine& c);  // horde print-config
 int diff_command(const CommandLine& c);          // horde diff

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     }
     if (c.command == "run") return run_command(c);
     if (c.command == "evaluate") return evaluate_command(c);
+    if (c.command == "plot") return plot_command(c);
     if (c.command == "check") return check_command(c);
     if (c.command == "print-config") return print_config_command(c);
     if (c.command == "diff") return diff_command(c);

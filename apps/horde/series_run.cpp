@@ -12,6 +12,7 @@
 
 #include "apps/horde/interrupt.h"
 #include "apps/horde/json_writer.h"
+#include "apps/horde/plots.h"
 #include "apps/horde/run_files.h"
 #include "apps/horde/series_records.h"
 #include "core/horde/experience_log.h"
@@ -178,6 +179,20 @@ void series_fields(Archive& a, SeriesSession& s, Bytes& games_bytes, Bytes& base
   s.baseline.resize(s.run.compare_with == "none" ? 0 : played);
 }
 
+// run.plot: learning_curve.png in the folder; a failure to draw is a warning (the results stand).
+void plot_learning_curve(const SeriesSession& s) {
+  PlotRequest r;
+  r.runs = {s.record.folder()};
+  r.out = s.record.path("learning_curve.png");
+  r.bin_games = s.run.bin_games;
+  try {
+    plot_runs(r);
+    std::cout << "plot: " << r.out.string() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "horde: warning: no learning curve: " << e.what() << "\n";
+  }
+}
+
 int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baseline_bytes, std::int64_t metrics_bytes) {
   const soccer::RoleSeriesConfig& c = s.env.config();
   const bool resumed = games_bytes >= 0;
@@ -267,6 +282,7 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   }
   if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
   std::cout << "results: " << s.record.folder().string() << "\n";
+  if (s.run.plot && !s.games.empty()) plot_learning_curve(s);
   return status == "done" ? 0 : 1;
 }
 

@@ -222,6 +222,29 @@ TEST_F(HordeCli, EvaluateFreezesTheLearnedRolesOnHeldOutGames) {
   EXPECT_EQ(usage.status, 2) << usage.out;
 }
 
+// Learning curves as PNG: run.plot draws a series' curve into its folder; horde plot redraws
+// it, overlays folders, and plots a metric of any run; a folder that is no run is an error.
+TEST_F(HordeCli, PlotsAreWrittenAsPng) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
+  const Result r = run_horde("run " + soccer + " environment.games=2 run.plot=true run.bin_games=1 --quiet --out " + at("a"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("plot: " + at("a") + "/learning_curve.png"), std::string::npos) << r.out;
+  const std::string png = "\x89PNG";
+  EXPECT_EQ(read(dir_ / "a/learning_curve.png").substr(0, 4), png);
+  ASSERT_EQ(run_horde("run " + config("random_walk.yaml") + " --quiet --out " + at("walk")).status, 0);
+  const Result overlay = run_horde("plot " + at("a") + " " + at("a") + " --out " + at("both.png"));
+  EXPECT_EQ(overlay.status, 0) << overlay.out;
+  EXPECT_EQ(read(dir_ / "both.png").substr(0, 4), png);
+  const Result metric = run_horde("plot " + at("walk") + " --metric prediction");
+  EXPECT_EQ(metric.status, 0) << metric.out;
+  EXPECT_EQ(read(dir_ / "walk/learning_curve.png").substr(0, 4), png);
+  const Result missing = run_horde("plot " + at("nothing"));
+  EXPECT_EQ(missing.status, 1) << missing.out;
+  EXPECT_NE(missing.out.find(at("nothing") + ": no such run folder"), std::string::npos) << missing.out;
+  const Result no_rows = run_horde("plot " + at("walk") + " --metric rupee");
+  EXPECT_NE(no_rows.out.find("no 'rupee' rows"), std::string::npos) << no_rows.out;
+}
+
 // Baselines are configs of the same language with no demons; a fixed strategy with demons, or
 // a learning team without them, is refused before anything runs.
 TEST_F(HordeCli, SoccerBaselinesAndTheirErrors) {

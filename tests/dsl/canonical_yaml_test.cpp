@@ -95,7 +95,8 @@ TEST(CanonicalYaml, ResolvedConfigIsCompleteAndInSchemaOrder) {
             "    trajectory: false\n"
             "  checkpoint_every: 0\n"
             "  compare_with: none\n"
-            "  bin_games: 20\n");
+            "  bin_games: 20\n"
+            "  plot: false\n");
 }
 
 TEST(CanonicalYaml, PrintLoadPrintIsTheIdentity) {

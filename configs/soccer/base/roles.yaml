@@ -17,3 +17,4 @@ run:
   compare_with: hand_tuned   # hand-tuned roles on the same game seeds, reported beside ours
   bin_games: 20
   log: {interval: 10}        # metrics.csv rows every 10 games
+  checkpoint_every: 100      # games; the last one keeps the learned weights for `horde evaluate`

@@ -1,0 +1,157 @@
+#include "apps/horde/plots.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace horde {
+namespace fs = std::filesystem;
+namespace {
+
+// A gnuplot string literal (single quotes; a quote is doubled).
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  return out + "'";
+}
+
+// The goal differences of a games.csv, in game order.
+std::vector<int> goal_differences(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read (is this a soccer series folder?)");
+  std::vector<int> out;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) f.push_back(field);
+    if (f.size() < 5) throw std::runtime_error(file.string() + ": a row without a goal_difference column: " + line);
+    out.push_back(std::stoi(f[4]));
+  }
+  return out;
+}
+
+// Per bin: first game, mean goal difference, win rate.
+void write_bins(const std::vector<int>& d, std::size_t bin, const fs::path& data) {
+  std::ofstream out(data);
+  for (std::size_t b = 0; b < d.size(); b += bin) {
+    const std::size_t e = std::min(d.size(), b + bin);
+    double sum = 0, wins = 0;
+    for (std::size_t k = b; k < e; ++k) {
+      sum += d[k];
+      wins += d[k] > 0;
+    }
+    const double n = static_cast<double>(e - b);
+    out << b + (e - b) / 2.0 << ' ' << sum / n << ' ' << wins / n << '\n';
+  }
+}
+
+std::string label(const fs::path& run, std::size_t runs) {
+  return runs == 1 ? run.filename().string() : run.parent_path().filename().string() + "/" + run.filename().string();
+}
+
+// The baseline a series folder played beside it (summary.json's baseline_team).
+std::string baseline_team(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "\"baseline_team\": \"";
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "baseline";
+  return text.substr(at + key.size(), text.find('"', at + key.size()) - at - key.size());
+}
+
+// Two panels: goal difference and win rate per bin; baselines dashed.
+std::string series_script(const PlotRequest& r, const fs::path& dir) {
+  std::ostringstream gd, wr;
+  std::size_t k = 0;
+  for (const fs::path& run : r.runs) {
+    const fs::path data = dir / ("series" + std::to_string(k) + ".dat");
+    write_bins(goal_differences(run / "games.csv"), r.bin_games, data);
+    const std::string name = label(run, r.runs.size());
+    gd << (k ? ", " : "") << quoted(data.string()) << " using 1:2 with linespoints lw 2 title " << quoted(name + ": learner");
+    wr << (k ? ", " : "") << quoted(data.string()) << " using 1:3 with linespoints lw 2 title " << quoted(name + ": learner");
+    if (fs::exists(run / "baseline.csv")) {
+      const std::string team = baseline_team(run);
+      const fs::path base = dir / ("baseline" + std::to_string(k) + ".dat");
+      write_bins(goal_differences(run / "baseline.csv"), r.bin_games, base);
+      gd << ", " << quoted(base.string()) << " using 1:2 with lines dt 2 lw 2 title " << quoted(name + ": " + team + ", same seeds");
+      wr << ", " << quoted(base.string()) << " using 1:3 with lines dt 2 lw 2 title " << quoted(name + ": " + team + ", same seeds");
+    }
+    ++k;
+  }
+  std::ostringstream s;
+  s << "set terminal pngcairo size 1000,800 font ',10'\nset output " << quoted(r.out.string()) << "\n"
+    << "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 'game'\n"
+    << "set ylabel 'goal difference per game (mean of " << r.bin_games << ")'\nset xzeroaxis lt -1\n"
+    << "plot " << gd.str() << "\nset ylabel 'win rate'\nset yrange [0:1]\nplot " << wr.str() << "\nunset multiplot\n";
+  return s.str();
+}
+
+// One line per (run, demon) of `metric` over the steps.
+std::string metrics_script(const PlotRequest& r, const fs::path& dir) {
+  std::ostringstream lines;
+  std::size_t k = 0;
+  for (const fs::path& run : r.runs) {
+    std::ifstream in(run / "metrics.csv");
+    if (!in) throw std::runtime_error((run / "metrics.csv").string() + ": cannot read (is this a run folder?)");
+    std::map<std::string, std::ofstream> files;
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream row(line);
+      for (std::string field; std::getline(row, field, ',');) f.push_back(field);
+      if (f.size() != 4 || f[2] != r.metric) continue;
+      auto [it, fresh] = files.try_emplace(f[1]);
+      const fs::path data = dir / ("m" + std::to_string(k) + "_" + std::to_string(files.size()) + ".dat");
+      if (fresh) {
+        it->second.open(data);
+        lines << (lines.tellp() > 0 ? ", " : "") << quoted(data.string()) << " using 1:2 with lines title "
+              << quoted(label(run, r.runs.size()) + ": " + f[1]);
+      }
+      it->second << f[0] << ' ' << f[3] << '\n';
+    }
+    if (files.empty()) throw std::runtime_error((run / "metrics.csv").string() + ": no '" + r.metric + "' rows");
+    ++k;
+  }
+  std::ostringstream s;
+  s << "set terminal pngcairo size 1000,600 font ',10'\nset output " << quoted(r.out.string()) << "\n"
+    << "set grid\nset key outside right top\nset xlabel 'step'\nset ylabel " << quoted(r.metric) << "\nplot "
+    << lines.str() << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+void plot_runs(const PlotRequest& r) {
+  if (r.runs.empty()) throw std::runtime_error("plot: no run folder given");
+  for (const fs::path& run : r.runs)
+    if (!fs::is_directory(run)) throw std::runtime_error(run.string() + ": no such run folder");
+  const bool series = fs::exists(r.runs.front() / "games.csv");
+  const fs::path dir = fs::temp_directory_path() / ("horde_plot_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() { fs::remove_all(dir); }
+  } cleanup{dir};
+  const fs::path script = dir / "plot.gp";
+  std::ofstream(script) << (series ? series_script(r, dir) : metrics_script(r, dir));
+  const std::string command = "gnuplot " + script.string() + " 2>" + (dir / "gnuplot.err").string();
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    std::ifstream err(dir / "gnuplot.err");
+    const std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+      throw std::runtime_error("plot: gnuplot is not installed (apt-get install gnuplot-nox, or run scripts/setup.sh)");
+    throw std::runtime_error("plot: gnuplot failed writing " + r.out.string() + ": " + why);
+  }
+}
+
+}  // namespace horde
