@@ -214,7 +214,7 @@ TEST_F(HordeCli, EvaluateFreezesTheLearnedRolesOnHeldOutGames) {
   ASSERT_EQ(again.status, 0) << again.out;
   EXPECT_EQ(read(dir_ / "again/games.csv"), games);  // deterministic
 
-  ASSERT_EQ(run_horde("run " + soccer + " environment.games=1 --quiet --out " + at("no_weights")).status, 0);
+  ASSERT_EQ(run_horde("run " + soccer + " environment.games=1 run.checkpoint_every=0 --quiet --out " + at("no_weights")).status, 0);
   const Result none = run_horde("evaluate " + at("no_weights"));
   EXPECT_EQ(none.status, 1) << none.out;
   EXPECT_NE(none.out.find("no learned weights to evaluate"), std::string::npos) << none.out;
