@@ -15,7 +15,7 @@ endforeach()
 # apps/soccer_match: plays series of soccer games between named teams (soccer/), prints
 # W/D/L and goal difference, writes logs, SVG pictures and HTML replays, runs the calibration.
 add_executable(horde-soccer-match soccer_match/main.cpp)
-target_link_libraries(horde-soccer-match PRIVATE horde_soccer)
+target_link_libraries(horde-soccer-match PRIVATE horde_app)
 
 # Smoke tests of the examples' command lines (label "apps"): a short run prints its episodes
 # and summary; a bad flag exits with status 2 and the usage line.

@@ -1,9 +1,7 @@
 #include "soccer/param_table.h"
 
-#include <algorithm>
 #include <sstream>
-
-#include "soccer/config_error.h"
+#include <stdexcept>
 
 namespace horde::soccer {
 namespace {
@@ -18,26 +16,11 @@ ParamEntry integer(std::string path, int& field, double lo, double hi) {
 }
 ParamEntry flag(std::string path, bool& field) { return {std::move(path), Kind::kBool, &field, 0, 1}; }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 void require_less_equal(const char* a_name, double a, const char* b_name, double b) {
   if (!(a <= b)) {
     std::ostringstream msg;
     msg << a_name << " = " << a << " must not exceed " << b_name << " = " << b;
-    throw ConfigError(msg.str());
+    throw std::invalid_argument(msg.str());
   }
 }
 
@@ -151,25 +134,6 @@ std::vector<ParamEntry> param_table(SimParams& p) {
       real("reward.crowd_penalty", p.reward.crowd_penalty, 0, kBig),
       real("reward.goal_reward", p.reward.goal_reward, 0, kBig),
   };
-}
-
-const ParamEntry* find_param(const std::vector<ParamEntry>& table, const std::string& path) {
-  for (const auto& e : table)
-    if (e.path == path) return &e;
-  return nullptr;
-}
-
-std::string closest_param(const std::vector<ParamEntry>& table, const std::string& path) {
-  std::string best;
-  std::size_t best_distance = 4;
-  for (const auto& e : table) {
-    const std::size_t d = edit_distance(e.path, path);
-    if (d < best_distance) {
-      best_distance = d;
-      best = e.path;
-    }
-  }
-  return best;
 }
 
 void validate_relations(const SimParams& p) {

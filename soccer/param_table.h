@@ -1,6 +1,7 @@
-// The table of every simulator parameter: its YAML path, type and allowed range. The YAML
-// loader, the key=value overrides and the canonical dump all read this one table, so a new
-// parameter is added in exactly one place (param_table.cpp).
+// The table of every simulator parameter: its YAML path, type and allowed range. The
+// soccer_roles environment's parameter specification (the DSL's schema, defaults and ranges)
+// and the canonical dump both read this one table, so a new parameter is added in exactly one
+// place (param_table.cpp).
 #pragma once
 
 #include <string>
@@ -24,13 +25,8 @@ struct ParamEntry {
 // Every parameter of p, in the order of configs/soccer/sim.yaml; entries point into p.
 std::vector<ParamEntry> param_table(SimParams& p);
 
-// The entry for a dotted path, or nullptr.
-const ParamEntry* find_param(const std::vector<ParamEntry>& table, const std::string& path);
-
-// The closest known path to a misspelt one (edit distance <= 3), or "" if none is close.
-std::string closest_param(const std::vector<ParamEntry>& table, const std::string& path);
-
-// Checks the relations between parameters that single ranges cannot express; throws ConfigError.
+// Checks the relations between parameters that single ranges cannot express; throws
+// std::invalid_argument naming both parameters.
 void validate_relations(const SimParams& p);
 
 }  // namespace horde::soccer

@@ -1,27 +1,17 @@
-// Loading SimParams from YAML (configs/soccer/sim.yaml) and from key=value overrides, and
-// writing them back as canonical YAML. Errors name the file, line and key (ConfigError).
+// The simulator parameters written back as YAML: the run record's copy of what a series was
+// played with (sim.yaml in a series folder). Reading them is the DSL's job: every parameter is
+// a key of the soccer_roles environment (`environment.sim.ball.roll_tau`, soccer/soccer_roles.h),
+// with the defaults of configs/soccer/sim.yaml and the ranges of soccer/param_table.cpp.
 #pragma once
 
 #include <string>
-#include <string_view>
 
 #include "soccer/params.h"
 
 namespace horde::soccer {
 
-// Reads a YAML file of parameter sections over the defaults; unknown keys and bad values throw.
-SimParams load_sim_params(const std::string& path);
-
-// Same, from YAML text; `source_name` stands for the file name in error messages.
-SimParams parse_sim_params(const std::string& yaml_text, const std::string& source_name);
-
-// Applies YAML text over `p` (keys not given keep their value).
-void apply_sim_yaml(SimParams& p, const std::string& yaml_text, const std::string& source_name);
-
-// Applies one "section.key=value" override, e.g. "ball.roll_tau=0.9".
-void apply_sim_override(SimParams& p, std::string_view assignment);
-
-// Canonical YAML of every parameter (the format of configs/soccer/sim.yaml, without comments).
+// Every parameter as YAML sections (the layout of configs/soccer/sim.yaml under environment.sim,
+// without comments), numbers in round-trip precision.
 std::string sim_params_yaml(const SimParams& p);
 
 }  // namespace horde::soccer

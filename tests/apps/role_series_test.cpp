@@ -261,8 +261,10 @@ TEST(RoleSeries, BadSoccerConfigsGetLocatedErrors) {
       << errors({"environment.state_variables.n_end=4"});
   const std::string missing = errors({"features.roles.signals=[hb, a9b]"});
   EXPECT_NE(missing.find("a9b"), std::string::npos) << missing;
-  EXPECT_NE(errors({"environment.sim.ball.roll_tua=0.8"}).find("roll_tua=0.8`: error: environment.sim: no such key"),
+  EXPECT_NE(errors({"environment.sim.ball.roll_tua=0.8"}).find("environment.sim.ball.roll_tua: no such key to set"),
             std::string::npos)
+      << errors({"environment.sim.ball.roll_tua=0.8"});
+  EXPECT_NE(errors({"environment.sim.ball.roll_tua=0.8"}).find("did you mean 'roll_tau'?"), std::string::npos)
       << errors({"environment.sim.ball.roll_tua=0.8"});
   EXPECT_EQ(errors({"environment.sim.ball.roll_tau=0.8", "environment.team_size=5"}), "");
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "soccer/game.h"
-#include "soccer/match_config.h"
 #include "soccer/state_variables.h"
 #include "soccer/team.h"
 

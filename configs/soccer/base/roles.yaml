@@ -1,6 +1,7 @@
 # What every role-assignment config shares (paper §4-5): the environment, the paper's reward and
 # terminal outcome written from the environment's per-agent signals, and the run settings.
 # The configs beside this folder include it and add the team size, the features and the demons.
+include: [../sim.yaml]     # every simulator parameter, with its source (paths are relative to this file)
 environment:
   type: soccer_roles
   opponents: marker        # one of the two strongest scripted teams (soccer/README.md)
