@@ -5,3 +5,11 @@
 # RUPEE is logged for every demon; summary.json says which predictions have been learned.
 #   horde run configs/soccer/horde_3v3.yaml [environment.games=50]
 include: [greedy_gq_3v3.yaml, base/predictions.lua]
+# One departure from the paper's role demon: values start at -5 = -1/(1-γ) (the return of
+# the cycle penalty alone) instead of zero. Zero weights are optimistic here (every return is
+# negative), so the greedy policy keeps trying the least-tried role; with this start the
+# learned roles reach the hand-tuned level within the 200 games (greedy_gq_3v3.yaml, from
+# zero: about half a goal per game below it). docs/PERFORMANCE.md has both series.
+demons:
+  - name: roles
+    learner: {initial_value: -5}

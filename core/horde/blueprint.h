@@ -90,6 +90,7 @@ struct DemonDecl {
   std::string lambda;          // λ: a signal name
   std::string interest;        // I: a signal name
   std::vector<double> initial_weights;  // v₀ (θ₀ of action values, interleaved i·A + a; v₀ of off_pac's critic); empty: 0
+  double initial_value = 0;             // every prediction starts here: each weight = value / active features of φ
 };
 
 struct HordeBlueprint {

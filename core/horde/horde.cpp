@@ -201,18 +201,30 @@ void Horde::update_rupee(Index demon) {
 void Horde::set_initial_weights() {
   for (Index id = 0; id < model_.demons().size(); ++id) {
     const CompiledDemon& d = model_.demons()[id];
-    const std::vector<double>& init = d.decl.initial_weights;
-    if (init.empty()) continue;
-    if (d.bank != kNone) {
-      for (std::size_t i = 0; i < init.size(); ++i) banks_[d.bank]->set_weight(i, d.slot, static_cast<Real>(init[i]));
+    const FeatureMap& map = *model_.feature_maps()[d.features].map;
+    if (d.decl.initial_value != 0) {  // each of φ's active features carries its share
+      const std::vector<double> init(static_cast<std::size_t>(weight_memory(model_, d)),
+                                     d.decl.initial_value / static_cast<double>(map.max_active()));
+      set_weights(id, init);
       continue;
     }
-    const std::vector<Real> weights(init.begin(), init.end());
-    Solo& solo = *solos_[d.slot];
-    if (solo.gq) solo.gq->set_weights(weights);
-    if (solo.greedy) solo.greedy->set_weights(weights);
-    if (solo.off_pac) solo.off_pac->set_critic_weights(weights);
+    const std::vector<double>& init = d.decl.initial_weights;
+    if (init.empty()) continue;
+    set_weights(id, init);
   }
+}
+
+void Horde::set_weights(Index id, const std::vector<double>& init) {
+  const CompiledDemon& d = model_.demons()[id];
+  if (d.bank != kNone) {
+    for (std::size_t i = 0; i < init.size(); ++i) banks_[d.bank]->set_weight(i, d.slot, static_cast<Real>(init[i]));
+    return;
+  }
+  const std::vector<Real> weights(init.begin(), init.end());
+  Solo& solo = *solos_[d.slot];
+  if (solo.gq) solo.gq->set_weights(weights);
+  if (solo.greedy) solo.greedy->set_weights(weights);
+  if (solo.off_pac) solo.off_pac->set_critic_weights(weights);
 }
 
 std::span<const Real> Horde::policy(Index p) const noexcept {

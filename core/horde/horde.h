@@ -122,8 +122,9 @@ class Horde {
   void check_finite();
   template <class Self, class Archive>
   static void fields(Self& self, Archive& archive);  // the members save() and load() move
-  void set_initial_weights();
-  void update_rupee(Index demon);  // RUPEE of one demon after learn() (before traces are cleared)  // the demons' declared initial_weights (the model checked their sizes)
+  void set_initial_weights();  // the demons' declared initial_weights or initial_value (the model checked them)
+  void set_weights(Index demon, const std::vector<double>& weights);  // one demon's whole weight vector
+  void update_rupee(Index demon);  // RUPEE of one demon after learn() (before traces are cleared)
 
   const HordeModel& model_;
   Environment* env_;  // null when driven from outside

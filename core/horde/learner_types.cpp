@@ -46,6 +46,13 @@ ParamSpec initial_weights() {
                      "starting weights, one per feature of φ (× actions for action values); default all 0", false);
 }
 
+ParamSpec initial_value() {
+  return number_param("initial_value",
+                      "every prediction starts at this value (each weight = value / active features of φ, exact for tile "
+                      "coding; e.g. a pessimistic −1/(1−γ) instead of optimistic zeros); not with initial_weights",
+                      0.0);
+}
+
 LearnerBuilder fill(LearnerKind kind) {
   return [kind](const Params& p, DemonDecl& d) {
     d.learner = kind;
@@ -55,6 +62,7 @@ LearnerBuilder fill(LearnerKind kind) {
     d.step_sizes_per_feature = p.boolean("per_feature");
     d.trace = read_trace(p, "trace_");
     if (p.has("initial_weights")) d.initial_weights = p.numbers("initial_weights");
+    d.initial_value = p.number_or("initial_value", 0);
     if (kind == LearnerKind::off_pac) {
       d.actor_trace = read_trace(p, "actor_trace_");
       const std::string decay = p.text("actor_decay");
@@ -69,19 +77,19 @@ LearnerTable make_table() {
   LearnerTable t("learner");
   const auto trace = trace_params("trace_", "trace");
   t.add({"td", "TD(λ), on-policy state-value prediction (nexting)",
-         with({alpha("alpha", "step size α"), per_feature(), initial_weights()}, trace), fill(LearnerKind::td)});
+         with({alpha("alpha", "step size α"), per_feature(), initial_weights(), initial_value()}, trace), fill(LearnerKind::td)});
   t.add({"gtd", "GTD(λ), off-policy state-value prediction",
-         with({alpha("alpha", "step size α_v of the values"), alpha_w(0), per_feature(), initial_weights()}, trace),
+         with({alpha("alpha", "step size α_v of the values"), alpha_w(0), per_feature(), initial_weights(), initial_value()}, trace),
          fill(LearnerKind::gtd)});
   t.add({"emphatic_td", "emphatic TD(λ) (Sutton, Mahmood & White 2016), off-policy prediction with interest",
-         with({alpha("alpha", "step size α"), per_feature(), initial_weights()}, trace), fill(LearnerKind::emphatic_td)});
+         with({alpha("alpha", "step size α"), per_feature(), initial_weights(), initial_value()}, trace), fill(LearnerKind::emphatic_td)});
   t.add({"gq", "GQ(λ), off-policy action-value prediction for any target policy",
-         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights()}, trace), fill(LearnerKind::gq)});
+         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights(), initial_value()}, trace), fill(LearnerKind::gq)});
   t.add({"greedy_gq", "Greedy-GQ(λ), off-policy control (the paper's Algorithm 1)",
-         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights()}, trace), fill(LearnerKind::greedy_gq)});
+         with({alpha("alpha", "step size α_θ"), alpha_w(0), per_feature(), initial_weights(), initial_value()}, trace), fill(LearnerKind::greedy_gq)});
   t.add({"off_pac", "Off-PAC, off-policy actor-critic with a Gibbs actor (the paper's Algorithm 2)",
          with(with({alpha("alpha", "critic step size α_v"), alpha_w(0), alpha("alpha_u", "actor step size α_u"),
-                    per_feature(), initial_weights(),
+                    per_feature(), initial_weights(), initial_value(),
                     text_param("actor_decay", "actor trace decay: γλ (default), γ(S_t)λ(S_t+1) as printed, or λ",
                                {"gamma_lambda", "gamma_lambda_next", "lambda"}, "gamma_lambda")},
                    trace),

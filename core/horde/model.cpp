@@ -99,6 +99,9 @@ void check_step_sizes(Compiler& c, const std::string& item, const DemonDecl& d) 
 // actions for action values (the interleaved layout i·A + a).
 void check_initial_weights(Compiler& c, const std::string& item, const DemonDecl& d, const FeatureMap* map,
                            std::size_t actions) {
+  if (!d.initial_weights.empty() && d.initial_value != 0)
+    c.error(item, d.name, "learner.initial_value", "give initial_weights or initial_value, not both");
+  if (!std::isfinite(d.initial_value)) c.error(item, d.name, "learner.initial_value", "must be finite");
   if (d.initial_weights.empty() || !map) return;
   const bool action_values = d.learner == LearnerKind::gq || d.learner == LearnerKind::greedy_gq;
   const std::size_t expected = static_cast<std::size_t>(map->memory()) * (action_values ? actions : 1);

@@ -286,5 +286,30 @@ TEST(Horde, ExternalSteppingRefusesStepsOutsideAnEpisode) {
   EXPECT_THROW(driven.step(first), std::logic_error);  // a first step must go to begin()
 }
 
+// initial_value: every prediction starts at the value (each weight = value / active features),
+// for banked and solo demons alike; with initial_weights as well it is refused.
+TEST(Horde, InitialValueStartsEveryPredictionThere) {
+  RandomWalk env;
+  HordeBlueprint b = random_walk_blueprint();
+  b.demons[0].initial_value = -2.5;  // a banked GTD demon
+  DemonDecl q = prediction("q", LearnerKind::gq, "target", "half", 0.05);
+  q.initial_value = 4;  // a solo action-value demon
+  b.demons.push_back(q);
+  HordeModel model(b, env.signals(), env.num_actions());
+  Horde horde(model, env, 1);
+  horde.start();
+  EXPECT_EQ(horde.predict(0), Real(-2.5));
+  EXPECT_EQ(horde.predict(model.find_demon("q")), Real(4));
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(horde.weight(0, i), Real(-2.5));  // one-hot: one active feature
+  EXPECT_EQ(horde.predict(1), Real(0));  // the others are untouched
+  b.demons[0].initial_weights.assign(7, 1.0);
+  try {
+    HordeModel both(b, env.signals(), env.num_actions());
+    FAIL() << "initial_weights and initial_value together were accepted";
+  } catch (const ModelErrors& e) {
+    EXPECT_NE(std::string(e.what()).find("give initial_weights or initial_value, not both"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace horde

@@ -21,7 +21,7 @@ for k, role in ipairs(roles) do
     for _, gamma in ipairs(gammas) do
       demons[#demons + 1] = horde.demon {
         name = c .. "@" .. gamma .. "|" .. role,
-        learner = {type = "gtd", alpha = 0.1, alpha_w = 0.001, per_feature = true, trace_cap = 2000},
+        learner = {type = "gtd", alpha = 0.002, alpha_w = 0.00002, per_feature = true, trace_cap = 2000},
         question = {target = "role_" .. role, gamma = gamma, r = cumulants[c]},
         answer = {behaviour = "behaviour", features = "predictions", lambda = 0.8},
       }
