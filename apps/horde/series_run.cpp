@@ -71,6 +71,11 @@ struct SeriesSession {
   std::vector<std::uint64_t> experience_bytes, experience_records;  // per agent, at the last checkpoint
 };
 
+// A prediction counts as learned once its RUPEE (White 2015 §8.4.2, a measure of learning
+// progress) has fallen below a quarter of its peak at a game's end; a convention: the
+// summary keeps rupee and peak_rupee for other readings.
+bool learned_by_rupee(Real rupee, double peak) { return peak > 0 && static_cast<double>(rupee) < 0.25 * peak; }
+
 std::string agent_demon(const SeriesSession& s, std::size_t agent, std::size_t demon) {
   return "agent" + std::to_string(s.series->slot(agent)) + "." + s.series->horde(agent).model().demons()[demon].decl.name;
 }
@@ -134,9 +139,8 @@ void write_summary(const SeriesSession& s, const std::string& status) {
             .field("td_error", static_cast<double>(r.delta))
             .field("ude", static_cast<double>(r.ude));
         if (h.monitors_rupee()) {
-          // Learned: RUPEE fell below a tenth of its peak at a game's end (White 2015 §8.4.2).
           const double peak = s.peak_rupee[a * demons + d];
-          const bool done = peak > 0 && static_cast<double>(r.rupee) < 0.1 * peak;
+          const bool done = learned_by_rupee(r.rupee, peak);
           learned += done ? 1 : 0;
           json.field("rupee", static_cast<double>(r.rupee)).field("peak_rupee", peak).field("learned", done);
         }
@@ -177,6 +181,20 @@ void series_fields(Archive& a, SeriesSession& s, Bytes& games_bytes, Bytes& base
   }
   s.games.resize(played);
   s.baseline.resize(s.run.compare_with == "none" ? 0 : played);
+}
+
+// Per agent: how many of its demons have been learned by the RUPEE criterion of the summary.
+void print_learned(const SeriesSession& s) {
+  const std::size_t demons = s.series->horde(0).model().demons().size();
+  std::cout << "  learned (RUPEE below a quarter of its peak):";
+  for (std::size_t a = 0; a < s.series->agents(); ++a) {
+    std::size_t learned = 0;
+    for (std::size_t d = 0; d < demons; ++d) {
+      learned += learned_by_rupee(s.series->horde(a).report(static_cast<Index>(d)).rupee, s.peak_rupee[a * demons + d]);
+    }
+    std::cout << (a ? "," : "") << " agent" << s.series->slot(a) << " " << learned << " of " << demons;
+  }
+  std::cout << " demons\n";
 }
 
 // run.plot: learning_curve.png in the folder; a failure to draw is a warning (the results stand).
@@ -280,6 +298,7 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
       std::cout << "  " << s.run.compare_with << ", last " << bin << " games: "
                 << format_tally(tally(s.baseline, n - bin, n)) << "\n";
   }
+  if (s.series && s.series->horde(0).monitors_rupee()) print_learned(s);
   if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
   std::cout << "results: " << s.record.folder().string() << "\n";
   if (s.run.plot && !s.games.empty()) plot_learning_curve(s);

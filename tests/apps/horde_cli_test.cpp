@@ -173,6 +173,21 @@ TEST_F(HordeCli, SoccerSeriesKeepsGamesBaselineAndAgentMetrics) {
   EXPECT_NE(summary.find("\"bins\""), std::string::npos);
 }
 
+// The flagship: 300 predictive demons beside each agent's role demon, RUPEE logged, and the
+// summary and the console say how many of them have been learned.
+TEST_F(HordeCli, FlagshipSeriesReportsLearnedPredictions) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/horde_3v3.yaml";
+  const Result r = run_horde("run " + soccer + " environment.games=2 run.checkpoint_every=0 --quiet --out " + at("flagship"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("learned \\(RUPEE below a quarter of its peak\\): agent1 [0-9]+ of 301, "
+                                                  "agent2 [0-9]+ of 301 demons"))) << r.out;
+  const std::string summary = read(dir_ / "flagship/summary.json");
+  EXPECT_EQ(number_after(summary, "demons_per_agent"), 301);
+  EXPECT_NE(summary.find("\"name\": \"goal_for@0.95|BM\""), std::string::npos);
+  EXPECT_NE(summary.find("\"peak_rupee\""), std::string::npos);
+  EXPECT_NE(read(dir_ / "flagship/metrics.csv").find(",agent2.crowded@0.5|FL,rupee,"), std::string::npos);
+}
+
 // Offline (paper §6): each learning agent's experience, recorded during a series, relearned
 // by the replay environment with the same demons gives that agent's predictions bit for bit.
 TEST_F(HordeCli, SoccerExperienceRelearnedOfflineIsBitIdentical) {
