@@ -30,7 +30,7 @@ if(TARGET horde-example-mountain-car)
     PASS_REGULAR_EXPRESSION "--episodes: expected an integer >= 1, got: many\nusage: horde-example-mountain-car")
 endif()
 
-# apps/horde: the `horde` program (run, check, print-config, diff, list). A build-time step
+# apps/horde: the `horde` program (run, sweep, run-cell, report, check, print-config, diff, list). A build-time step
 # records the git commit and dirty flag for run records (meta.json).
 set(HORDE_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/horde_build_info.cpp)
 add_custom_target(horde_build_info
@@ -42,6 +42,8 @@ list(FILTER HORDE_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(horde_app STATIC ${HORDE_APP_SOURCES} ${HORDE_BUILD_INFO})
 add_dependencies(horde_app horde_build_info)
 target_compile_definitions(horde_app PRIVATE HORDE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(horde_app PUBLIC horde_dsl horde_soccer)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+target_link_libraries(horde_app PUBLIC horde_dsl horde_soccer nlohmann_json::nlohmann_json SQLite::SQLite3)
 add_executable(horde horde/main.cpp)
 target_link_libraries(horde PRIVATE horde_app)

@@ -10,7 +10,8 @@ shift || true
 
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libyaml-cpp-dev liblua5.4-dev chromium)
+          libyaml-cpp-dev liblua5.4-dev chromium
+          nlohmann-json3-dev libsqlite3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,7 @@
 namespace horde {
 namespace {
 
-const std::vector<std::string> kCommands = {"run", "check", "print-config", "diff", "list", "help"};
+const std::vector<std::string> kCommands = {"run", "sweep", "run-cell", "report", "check", "print-config", "diff", "list", "help"};
 
 bool is_override(const std::string& arg) {
   if (arg.empty()) return false;
@@ -25,6 +25,33 @@ std::size_t parse_count(const std::string& flag, const std::string& text) {
   return static_cast<std::size_t>(value);
 }
 
+std::size_t parse_index(const std::string& flag, const std::string& text) {
+  if (text == "0") return 0;
+  try {
+    return parse_count(flag, text);
+  } catch (const UsageError&) {
+    throw UsageError(flag + ": expected an integer >= 0, got '" + text + "'");
+  }
+}
+
+// The checks of the sweep-related commands and options.
+void check_sweep_options(const CommandLine& c) {
+  const bool sweeping = c.command == "sweep" || (c.command == "run" && c.multirun);
+  if (c.jobs && !sweeping) throw UsageError("--jobs goes with sweep (or run -m)");
+  if (!c.emit.empty() && !sweeping) throw UsageError("--emit goes with sweep");
+  if (c.index && c.command != "run-cell") throw UsageError("--index goes with run-cell");
+  if (c.multirun && c.command != "run" && c.command != "sweep") throw UsageError("-m goes with run or sweep");
+  if (sweeping && c.resume.empty() && c.positional.size() != 1)
+    throw UsageError(c.command + ": expected one SWEEP file or BASE config, got " + std::to_string(c.positional.size()));
+  if (sweeping && !c.resume.empty() && !c.positional.empty())
+    throw UsageError("sweep --resume DIR: expected no other file, got '" + c.positional[0] + "'");
+  if (sweeping && !c.resume.empty() && (!c.overrides.empty() || !c.out.empty() || !c.emit.empty()))
+    throw UsageError("sweep --resume DIR: the sweep continues as recorded in DIR (no overrides, --out or --emit)");
+  if (c.command == "run-cell" && (c.positional.size() != 1 || !c.index))
+    throw UsageError("run-cell: expected MANIFEST --index I");
+  if (c.command == "report" && c.positional.empty()) throw UsageError("report: expected one or more sweep or run folders");
+}
+
 }  // namespace
 
 std::string usage() {
@@ -35,6 +62,17 @@ std::string usage() {
          "                         learn every demon of CONFIG; results in runs/<config>/<time>/ (or --out)\n"
          "  run --resume DIR [--threads N] [--quiet]\n"
          "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"
+         "  run -m CONFIG key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
+         "                         the same as sweep: one run per combination and seed\n"
+         "  sweep SWEEP.yaml [--jobs N] [--out DIR]    run every (variant, seed) cell of a sweep file, N at a time,\n"
+         "                         into sweeps/<name>/<time>/ (or --out); then print and write the report\n"
+         "  sweep BASE.yaml -m key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
+         "                         a sweep from the command line (comma lists, range(a,b[,step]), choice(a,b); grid)\n"
+         "  sweep --resume DIR [--jobs N]    rerun only the cells of a sweep folder that are not done\n"
+         "  sweep SWEEP.yaml --emit FILE     write the cell list (JSONL) and the sweep folder, run nothing\n"
+         "  run-cell MANIFEST --index I      run cell I of a manifest into its sweep folder (Slurm arrays, GNU parallel)\n"
+         "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
+         "                         writes report.md and report.csv\n"
          "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
          "  print-config CONFIG [overrides] [--provenance]\n"
          "                         the resolved config as canonical YAML (with the origin of every value)\n"
@@ -52,7 +90,9 @@ CommandLine parse_command_line(int argc, char** argv) {
   c.command = argv[1];
   if (c.command == "--help" || c.command == "-h") c.command = "help";
   if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
-    throw UsageError("unknown command '" + c.command + "' (expected one of: run, check, print-config, diff, list, help)");
+    throw UsageError("unknown command '" + c.command +
+                     "' (expected one of: run, sweep, run-cell, report, check, print-config, diff, list, help)");
+  c.args.assign(argv, argv + argc);
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -68,6 +108,14 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.resume = value("--resume");
     } else if (flag_is("--threads")) {
       c.threads = parse_count("--threads", value("--threads"));
+    } else if (flag_is("--jobs")) {
+      c.jobs = parse_count("--jobs", value("--jobs"));
+    } else if (flag_is("--emit")) {
+      c.emit = value("--emit");
+    } else if (flag_is("--index")) {
+      c.index = parse_index("--index", value("--index"));
+    } else if (arg == "-m" || arg == "--multirun") {
+      c.multirun = true;
     } else if (arg == "--provenance") {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
@@ -82,8 +130,14 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.positional.push_back(arg);
     }
   }
+  check_sweep_options(c);
+  if (!c.resume.empty() && c.command == "sweep") return c;
+  if (c.command == "run" && c.multirun) {
+    if (!c.resume.empty()) throw UsageError("run -m: use sweep --resume DIR to continue a sweep");
+    return c;
+  }
   if (!c.resume.empty()) {
-    if (c.command != "run") throw UsageError("--resume goes with run");
+    if (c.command != "run") throw UsageError("--resume goes with run or sweep");
     if (!c.positional.empty())
       throw UsageError("run --resume DIR: expected no CONFIG (the run continues with the config recorded in DIR), got '" +
                        c.positional[0] + "'");

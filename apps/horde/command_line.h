@@ -16,14 +16,19 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string command;                 // run, check, print-config, diff, list, help
-  std::vector<std::string> positional; // config paths (diff: two), list: a section
+  std::string command;                 // run, sweep, run-cell, report, check, print-config, diff, list, help
+  std::vector<std::string> args;       // argv as given, the program first (recorded by sweeps)
+  std::vector<std::string> positional; // config paths (diff: two), list: a section, report: folders
   std::vector<std::string> overrides;  // in command-line order
   std::string out;                     // --out DIR
   std::string resume;                  // --resume DIR
   std::optional<std::size_t> threads;  // --threads N
   bool provenance = false;             // --provenance
   bool quiet = false;                  // --quiet: no progress on stderr
+  bool multirun = false;               // -m/--multirun: overrides may list values (a,b,c, range(), choice())
+  std::optional<std::size_t> jobs;     // --jobs N: cells run at once (sweep; default: the cores)
+  std::string emit;                    // --emit FILE: sweep writes its cell list there instead of running it
+  std::optional<std::size_t> index;    // --index I: the cell run-cell runs (0-based)
 };
 
 // Parses argv[1..]; UsageError on a bad command line.

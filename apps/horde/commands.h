@@ -1,5 +1,6 @@
 // The `horde` subcommands. Each returns the process exit status: 0 success, 1 a run that
-// failed (divergence, runtime error, interrupt), 2 bad input (command line, config, Lua).
+// failed (divergence, runtime error, interrupt), 2 bad input (command line, config, Lua),
+// 130 a sweep stopped by SIGINT/SIGTERM.
 #pragma once
 
 #include <iosfwd>
@@ -9,6 +10,9 @@
 namespace horde {
 
 int run_command(const CommandLine& c);           // horde run
+int sweep_command(const CommandLine& c);         // horde sweep (and horde run -m); 130 when interrupted
+int run_cell_command(const CommandLine& c);      // horde run-cell; 130 when interrupted
+int report_command(const CommandLine& c);        // horde report
 int check_command(const CommandLine& c);         // horde check
 int print_config_command(const CommandLine& c);  // horde print-config
 int diff_command(const CommandLine& c);          // horde diff

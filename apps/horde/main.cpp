@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
       std::cout << usage();
       return 0;
     }
+    if (c.command == "sweep" || (c.command == "run" && c.multirun)) return sweep_command(c);
     if (c.command == "run") return run_command(c);
+    if (c.command == "run-cell") return run_cell_command(c);
+    if (c.command == "report") return report_command(c);
     if (c.command == "check") return check_command(c);
     if (c.command == "print-config") return print_config_command(c);
     if (c.command == "diff") return diff_command(c);

@@ -13,6 +13,7 @@
 #include "apps/horde/commands.h"
 #include "apps/horde/json_writer.h"
 #include "apps/horde/load_horde.h"
+#include "apps/horde/multirun.h"
 #include "apps/horde/progress.h"
 #include "apps/horde/run_record.h"
 #include "apps/horde/interrupt.h"
@@ -291,6 +292,18 @@ int resume_run(const CommandLine& c) {
   return learn(s, c);
 }
 
+// A hint when an override that failed looks like a multirun list (`run.seed=1,2,3` without -m).
+void hint_multirun(const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    const auto parts = split_override(o);
+    std::string error;
+    if (parts && sweep_values(parts->second, &error)) {
+      std::cerr << "note: '" << o << "' sets one value; to run once per value, add -m (horde run -m CONFIG " << o << ")\n";
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 int run_command(const CommandLine& c) {
@@ -301,6 +314,7 @@ int run_command(const CommandLine& c) {
   if (!loaded.ok()) {
     // Bad input: the report goes to stderr and, as the only file, into the run folder.
     std::cerr << loaded.config.diagnostics.report();
+    hint_multirun(c.overrides);
     try {
       RunRecord record(c.out, config_name(path));
       record.write_text("errors.txt", loaded.config.diagnostics.report());
