@@ -181,7 +181,7 @@ pid_t start_horde(const std::vector<std::string>& args, const fs::path& log) {
 
 TEST_F(SweepCli, InterruptedSweepExits130AndResumesOnlyTheMissingCells) {
   const fs::path sweep = dir_ / "sweep";
-  const pid_t pid = start_horde({"sweep", sweep_file(60), "--jobs", "1", "--out", sweep.string()}, dir_ / "log.txt");
+  const pid_t pid = start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, dir_ / "log.txt");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (read(sweep / "cells/base/seed1/status.json").find("\"done\"") == std::string::npos &&
          std::chrono::steady_clock::now() < deadline)
@@ -231,6 +231,50 @@ TEST_F(SweepCli, EmittedManifestRunsCellByCellIntoOneReport) {
   ASSERT_EQ(report.status, 0) << report.out;
   EXPECT_NE(report.out.find("| short_trace | demons.drive.answer.lambda=0.5 | 2 |"), std::string::npos) << report.out;
   EXPECT_EQ(read(sweep / "report.md").substr(0, 20), report.out.substr(0, 20));
+}
+
+TEST_F(SweepCli, AFailingCellIsReportedAndTheOthersKeepGoing) {
+  const fs::path sweep = dir_ / "sweep";
+  ASSERT_EQ(run_horde("sweep " + sweep_file(2) + " --out " + sweep.string() + " --emit " + at("cells.jsonl")).status, 0);
+  // Break cell 2 (short_trace, seed 1) behind the sweep's back: its run exits 2.
+  std::string cells = read(sweep / "cells.jsonl");
+  const auto line = cells.find("\"index\":2");
+  ASSERT_NE(line, std::string::npos) << cells;
+  cells.insert(cells.find("\"overrides\":[", line) + 13, "\"demons.drive.answer.lamda=0\",");
+  std::ofstream(sweep / "cells.jsonl", std::ios::trunc) << cells;
+  const Result r = run_horde("sweep --resume " + sweep.string() + " --jobs 2");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("failed (2): short_trace, seed 1: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 4 cells failed"), std::string::npos) << r.out;
+  EXPECT_EQ(statuses(sweep), (std::vector<std::string>{"done", "done", "failed", "done"}));
+  const std::vector<std::string> rows = index_rows(sweep / "index.sqlite");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[2].substr(0, 21), "short_trace 1 failed ");
+  const std::string md = read(sweep / "report.md");
+  EXPECT_NE(md.find("| short_trace | demons.drive.answer.lambda=0.5 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("note: short_trace, seed 1: failed (left out)"), std::string::npos) << md;
+}
+
+TEST_F(SweepCli, HelpListsTheNewCommandsAndBadFlagsExitTwo) {
+  const Result help = run_horde("help");
+  ASSERT_EQ(help.status, 0);
+  for (const char* line : {"  sweep SWEEP.yaml [--jobs N] [--out DIR]", "  sweep --resume DIR", "  run -m CONFIG key=a,b,c",
+                           "  run-cell MANIFEST --index I", "  report DIR [DIR ...] [--out DIR]"})
+    EXPECT_NE(help.out.find(line), std::string::npos) << line;
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"sweep " + config("mountain_car.yaml") + " -m --jobs 0", "--jobs: expected an integer >= 1, got '0'"},
+      {"check " + config("mountain_car.yaml") + " -m", "-m goes with run or sweep"},
+      {"run " + config("mountain_car.yaml") + " --jobs 2", "--jobs goes with sweep (or run -m)"},
+      {"run-cell cells.jsonl", "run-cell: expected MANIFEST --index I"},
+      {"run-cell cells.jsonl --index -1", "--index: expected an integer >= 0, got '-1'"},
+      {"report", "report: expected one or more sweep or run folders"},
+      {"sweep --resume " + at("nowhere"), "not a sweep folder (no sweep.json)"},
+      {"sweep --resume " + at("x") + " run.seed=2", "sweep --resume DIR: the sweep continues as recorded in DIR"}};
+  for (const auto& [args, message] : bad) {
+    const Result r = run_horde(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  }
 }
 
 TEST_F(SweepCli, ReportComparesRunFoldersByTheirConfigDiff) {
