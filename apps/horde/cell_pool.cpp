@@ -51,6 +51,7 @@ pid_t start_cell(const std::string& program, const ManifestCell& cell) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  setpgid(pid, pid);  // also here, so that no signal to the sweep's group reaches the cell before it runs
   return pid;
 }
 

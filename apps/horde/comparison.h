@@ -27,6 +27,7 @@ struct ComparisonRow {
   std::optional<PairedTest> test;    // against the baseline, on the common seeds (none for the baseline)
 };
 
+// The whole table.
 struct Comparison {
   std::vector<ComparisonRow> rows;  // metric by metric, baseline first
   std::vector<std::string> notes;   // runs left out (not done, metric missing)

@@ -15,7 +15,7 @@
 
 #include "apps/horde/sweep_folder.h"
 
-struct sqlite3;
+struct sqlite3;  // sqlite3.h, included by the .cpp only
 
 namespace horde {
 
@@ -30,6 +30,7 @@ struct IndexRow {
   std::vector<std::pair<std::string, double>> metrics;  // final metrics (summary.json paths)
 };
 
+// The open index of one sweep folder.
 class ResultsIndex {
  public:
   // Opens (creating the tables if needed) the index at `file`; std::runtime_error on failure.

@@ -51,52 +51,71 @@ void report_sweep(const fs::path& folder) {
   }
 }
 
-// Runs the cells of `folder` that are not done; the exit status.
-int run_sweep(const fs::path& folder, std::size_t jobs) {
-  const SweepRecord record = read_sweep(folder);
-  const std::vector<ManifestCell> manifest = read_manifest(folder / "cells.jsonl");
-  std::vector<std::string> statuses;
-  std::vector<ManifestCell> todo;
-  for (const ManifestCell& m : manifest) {
-    statuses.push_back(run_folder_status(folder / m.cell.folder));
-    if (statuses.back() != "done") todo.push_back(m);
+// One pass over a sweep folder: runs the cells that are not done, keeps status.json and the
+// index up to date as they start and end, prints each ending.
+class SweepRun {
+ public:
+  explicit SweepRun(const fs::path& folder)
+      : folder_(folder), record_(read_sweep(folder)), manifest_(read_manifest(folder / "cells.jsonl")),
+        index_(folder / "index.sqlite") {
+    for (const ManifestCell& m : manifest_) {
+      statuses_.push_back(run_folder_status(folder / m.cell.folder));
+      if (statuses_.back() != "done") todo_.push_back(m);
+    }
   }
-  std::cout << "sweep " << record.name << ": " << manifest.size() << " cells (" << record.variants.size() << " variants x "
-            << manifest.size() / std::max<std::size_t>(1, record.variants.size()) << " seeds), " << todo.size()
-            << " to run, " << jobs << " at a time\nsweep folder: " << folder.string() << "\n" << std::flush;
-  ResultsIndex index(folder / "index.sqlite");
-  std::size_t ended = 0, failed = 0;
-  auto started = [&](const ManifestCell& m) {
-    statuses[m.cell.index] = "running";
-    write_cell_statuses(folder, record.cells, statuses);
-  };
-  auto finished = [&](const ManifestCell& m, const CellOutcome& outcome) {
-    statuses[m.cell.index] = outcome.status;
-    write_cell_statuses(folder, record.cells, statuses);
-    index.record(cell_row(record, m.cell, outcome.status));
+
+  // Runs what is left; the exit status (130 when interrupted).
+  int run(std::size_t jobs) {
+    std::cout << "sweep " << record_.name << ": " << manifest_.size() << " cells (" << record_.variants.size()
+              << " variants x " << manifest_.size() / std::max<std::size_t>(1, record_.variants.size()) << " seeds), "
+              << todo_.size() << " to run, " << jobs << " at a time\nsweep folder: " << folder_.string() << "\n"
+              << std::flush;
+    const bool complete = run_cells(
+        todo_, jobs, [this](const ManifestCell& m, const CellOutcome& o) { finished(m, o); },
+        [this](const ManifestCell& m) { set_status(m, "running"); });
+    if (!complete) {
+      std::size_t left = 0;
+      for (const auto& s : statuses_) left += s != "done" ? 1 : 0;
+      std::cerr << "sweep interrupted: " << left << " of " << manifest_.size()
+                << " cells not done; resume with: horde sweep --resume " << folder_.string() << "\n";
+      return 130;
+    }
+    report_sweep(folder_);
+    if (failed_) std::cerr << "horde: " << failed_ << " of " << todo_.size() << " cells failed\n";
+    return failed_ ? 1 : 0;
+  }
+
+ private:
+  void set_status(const ManifestCell& m, const std::string& status) {
+    statuses_[m.cell.index] = status;
+    write_cell_statuses(folder_, record_.cells, statuses_);
+  }
+
+  void finished(const ManifestCell& m, const CellOutcome& outcome) {
+    set_status(m, outcome.status);
+    index_.record(cell_row(record_, m.cell, outcome.status));
     if (outcome.status == "interrupted") return;
-    ++ended;
+    std::string counter = "[";
+    counter += std::to_string(++ended_) + "/" + std::to_string(todo_.size()) + "] ";
     const std::string what = m.cell.variant + ", seed " + std::to_string(m.cell.seed);
     if (outcome.status == "done") {
-      std::cout << "[" << ended << "/" << todo.size() << "] done: " << what << "\n" << std::flush;
+      std::cout << counter << "done: " << what << "\n" << std::flush;
       return;
     }
-    ++failed;
-    const fs::path log = folder / "logs" / (std::to_string(m.cell.index) + ".log");
-    std::cerr << "[" << ended << "/" << todo.size() << "] " << outcome.status << " (" << outcome.exit_code << "): " << what
-              << ": " << last_line(log) << "\n  log: " << log.string() << "\n" << std::flush;
-  };
-  if (!run_cells(todo, jobs, finished, started)) {
-    std::size_t left = 0;
-    for (const auto& s : statuses) left += s != "done" ? 1 : 0;
-    std::cerr << "sweep interrupted: " << left << " of " << manifest.size()
-              << " cells not done; resume with: horde sweep --resume " << folder.string() << "\n";
-    return 130;
+    ++failed_;
+    const fs::path log = folder_ / "logs" / (std::to_string(m.cell.index) + ".log");
+    std::cerr << counter << outcome.status << " (" << outcome.exit_code << "): " << what << ": " << last_line(log)
+              << "\n  log: " << log.string() << "\n" << std::flush;
   }
-  report_sweep(folder);
-  if (failed) std::cerr << "horde: " << failed << " of " << todo.size() << " cells failed\n";
-  return failed ? 1 : 0;
-}
+
+  fs::path folder_;
+  SweepRecord record_;
+  std::vector<ManifestCell> manifest_;
+  ResultsIndex index_;
+  std::vector<std::string> statuses_;  // per cell, as in status.json
+  std::vector<ManifestCell> todo_;     // the cells this pass runs
+  std::size_t ended_ = 0, failed_ = 0;
+};
 
 std::size_t default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
@@ -106,7 +125,7 @@ int sweep_command(const CommandLine& c) {
   const std::size_t jobs = c.jobs.value_or(default_jobs());
   if (!c.resume.empty()) {
     if (!is_sweep_folder(c.resume)) throw UsageError(c.resume + ": not a sweep folder (no sweep.json)");
-    return run_sweep(c.resume, jobs);
+    return SweepRun(c.resume).run(jobs);
   }
   Diagnostics diagnostics;
   std::optional<SweepPlan> plan = make_plan(c, diagnostics);
@@ -125,7 +144,7 @@ int sweep_command(const CommandLine& c) {
               << "), then: horde report " << folder.string() << "\n";
     return 0;
   }
-  return run_sweep(folder, jobs);
+  return SweepRun(folder).run(jobs);
 }
 
 }  // namespace horde

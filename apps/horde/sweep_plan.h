@@ -34,6 +34,7 @@ struct SweepVariant {
   SourceLocation where;                     // where the variant is declared
 };
 
+// Everything a sweep runs and compares.
 struct SweepPlan {
   std::string name;                      // the sweep's name (the sweep file's or the base config's stem)
   std::string base;                      // the base config path, usable from the working folder
