@@ -10,4 +10,8 @@ if(NOT HORDE_CORE_ONLY)
   endforeach()
   # scripts/bench_targets.awk on fixed benchmark output: its table, exit statuses and messages.
   add_test(NAME scripts.bench_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_targets_test.sh)
+  # scripts/slurm_sweep.sh on a real one-node Slurm cluster started (and stopped) by the test;
+  # skipped (exit 77) where Slurm cannot be installed or HORDE_SKIP_SLURM is set.
+  add_test(NAME scripts.slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep_test.sh $<TARGET_FILE:horde>)
+  set_tests_properties(scripts.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS apps)
 endif()
