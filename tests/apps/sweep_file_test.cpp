@@ -145,6 +145,20 @@ TEST_F(SweepFile, OtherMistakesAreLocatedToo) {
                     "3 errors\n");
 }
 
+TEST(ShippedAblations, EveryOneLoadsAndValidates) {
+  std::size_t count = 0;
+  for (const auto& e : fs::directory_iterator(std::string(HORDE_SOURCE_DIR) + "/configs/ablations")) {
+    Diagnostics d;
+    const auto plan = load_sweep_file(e.path().string(), d);
+    ASSERT_TRUE(plan) << e.path() << "\n" << d.report();
+    validate_plan(*plan, d);
+    EXPECT_FALSE(d.has_errors()) << e.path() << "\n" << d.report();
+    EXPECT_GE(plan->seeds.size(), 5u) << e.path();
+    ++count;
+  }
+  EXPECT_GE(count, 2u);
+}
+
 TEST_F(SweepFile, BadSweepExitsTwoBeforeAnythingRuns) {
   write("variants:\n"
         "  slow: [demons.drive.answer.lamda=0.5]\n"
