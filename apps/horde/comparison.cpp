@@ -81,9 +81,14 @@ class Collector {
       into.changes = v.overrides;
       into.recorded = true;
     }
+    // The run folder says whether a cell is done; why not is best told by the sweep's own
+    // record (a cell killed before its run folder existed), when the sweep ran it.
+    const std::vector<std::string> recorded = read_cell_statuses(folder);
     for (const SweepCell& cell : record.cells) {
       const fs::path run = folder / cell.folder;
-      const std::string status = run_folder_status(run);
+      std::string status = run_folder_status(run);
+      const std::string why = cell.index < recorded.size() ? recorded[cell.index] : "";
+      if (status != "done" && (why == "failed" || why == "killed" || why == "interrupted")) status = why;
       if (status != "done") {
         notes_.push_back(cell.variant + ", seed " + std::to_string(cell.seed) + ": " + status + " (left out)");
         continue;
@@ -232,13 +237,15 @@ std::string comparison_markdown(const Comparison& c) {
       "| metric | variant | changes from the base | n | mean | sd | 95 % CI | p (paired t vs base) | |\n"
       "|---|---|---|---:|---:|---:|---|---:|---|\n";
   for (const ComparisonRow& r : c.rows) {
-    const std::string better = r.metric.higher_is_better ? " (higher is better)" : " (lower is better)";
-    const std::string ci = r.stats.n >= 2 ? "[" + number(r.stats.ci_low) + ", " + number(r.stats.ci_high) + "]" : "";
-    const std::string test = r.test ? p_value(r.test) + " (" + std::to_string(r.test->n) + " pairs)" : "";
-    out += "| " + md_cell(r.metric.path + better) + " | " + md_cell(r.variant) + (r.baseline ? " (base)" : "") + " | " +
-           md_cell(r.changes.empty() ? "(none)" : joined(r.changes, "; ")) + " | " + std::to_string(r.stats.n) + " | " +
-           number(r.stats.mean) + " | " + number(r.stats.sd) + " | " + ci + " | " + test + " | " +
-           (r.best ? "best" : "") + " |\n";
+    std::string ci, test;
+    if (r.stats.n >= 2) ci.append("[").append(number(r.stats.ci_low)).append(", ").append(number(r.stats.ci_high)).append("]");
+    if (r.test) test.append(p_value(r.test)).append(" (").append(std::to_string(r.test->n)).append(" pairs)");
+    const std::vector<std::string> cells = {
+        md_cell(r.metric.path + (r.metric.higher_is_better ? " (higher is better)" : " (lower is better)")),
+        md_cell(r.variant) + (r.baseline ? " (base)" : ""),
+        md_cell(r.changes.empty() ? "(none)" : joined(r.changes, "; ")),
+        std::to_string(r.stats.n), number(r.stats.mean), number(r.stats.sd), ci, test, r.best ? "best" : ""};
+    out.append("| ").append(joined(cells, " | ")).append(" |\n");
   }
   for (const std::string& note : c.notes) out += "\nnote: " + note;
   if (!c.notes.empty()) out += "\n";

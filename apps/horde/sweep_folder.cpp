@@ -145,6 +145,21 @@ std::string run_folder_status(const fs::path& run_folder) {
   }
 }
 
+std::vector<std::string> read_cell_statuses(const fs::path& folder) {
+  std::vector<std::string> out;
+  try {
+    const json doc = read_json_file(folder / "status.json");
+    for (const json& cell : doc.at("cells")) {
+      const std::size_t k = cell.at("index").get<std::size_t>();
+      if (out.size() <= k) out.resize(k + 1);
+      out[k] = cell.at("status").get<std::string>();
+    }
+  } catch (const std::exception&) {
+    out.clear();
+  }
+  return out;
+}
+
 void write_cell_statuses(const fs::path& folder, const std::vector<SweepCell>& cells,
                          const std::vector<std::string>& statuses) {
   json doc = {{"cells", json::array()}};

@@ -60,6 +60,9 @@ bool is_sweep_folder(const std::filesystem::path& folder);
 // The status a cell's run folder records: done, failed, running, ... ("pending" with no folder).
 std::string run_folder_status(const std::filesystem::path& run_folder);
 
+// The statuses status.json records, by cell index (empty when it is missing or unreadable).
+std::vector<std::string> read_cell_statuses(const std::filesystem::path& folder);
+
 // Rewrites status.json with one status per cell (statuses[k] for cells[k]).
 void write_cell_statuses(const std::filesystem::path& folder, const std::vector<SweepCell>& cells,
                          const std::vector<std::string>& statuses);

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -169,7 +170,7 @@ pid_t start_horde(const std::vector<std::string>& args, const fs::path& log) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
+    dup2(STDOUT_FILENO, STDERR_FILENO);  // one file offset: neither stream overwrites the other
     std::vector<char*> raw;
     for (auto& a : argv) raw.push_back(a.data());
     raw.push_back(nullptr);
@@ -211,6 +212,44 @@ TEST_F(SweepCli, InterruptedSweepExits130AndResumesOnlyTheMissingCells) {
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) EXPECT_NE(row.find(" done "), std::string::npos) << row;
   EXPECT_TRUE(fs::exists(sweep / "report.md"));
+}
+
+// The pid of the process whose command line holds `needle` (0 when none).
+pid_t find_process(const std::string& needle) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read(e.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(needle) != std::string::npos && cmdline.find(" run ") != std::string::npos) return std::stoi(name);
+  }
+  return 0;
+}
+
+TEST_F(SweepCli, AKilledCellLeavesTheOthersTheIndexAndTheReportIntact) {
+  const fs::path sweep = dir_ / "sweep";
+  const pid_t pid = start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, dir_ / "log.txt");
+  const std::string victim = (sweep / "cells/base/seed2").string();
+  pid_t cell = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!(cell = find_process("--out " + victim)) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_NE(cell, 0) << read(dir_ / "log.txt");
+  kill(cell, SIGKILL);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  const std::string log = read(dir_ / "log.txt");
+  ASSERT_TRUE(WIFEXITED(raw)) << log;
+  EXPECT_EQ(WEXITSTATUS(raw), 1) << log;
+  EXPECT_NE(log.find("killed (9): base, seed 2"), std::string::npos) << log;
+  EXPECT_EQ(statuses(sweep), (std::vector<std::string>{"done", "killed", "done", "done"}));
+  const std::vector<std::string> rows = index_rows(sweep / "index.sqlite");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].substr(0, 14), "base 2 killed ");
+  for (std::size_t k : {0u, 2u, 3u}) EXPECT_NE(rows[k].find(" done "), std::string::npos) << rows[k];
+  const std::string md = read(sweep / "report.md");
+  EXPECT_NE(md.find("| mean_episode_steps (lower is better) | base (base) | (none) | 1 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("note: base, seed 2: killed (left out)"), std::string::npos) << md;
 }
 
 TEST_F(SweepCli, EmittedManifestRunsCellByCellIntoOneReport) {
