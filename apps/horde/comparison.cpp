@@ -35,6 +35,7 @@ struct Variant {
   fs::path folder;        // a finished run of it ("" when none)
 };
 
+// A whole file ("" when missing).
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -43,6 +44,7 @@ std::string read_text(const fs::path& file) {
 // Gathers the runs of every input.
 class Collector {
  public:
+  // A sweep folder or a run folder.
   void add(const fs::path& input) {
     if (is_sweep_folder(input)) return add_sweep(input);
     if (fs::exists(input / "summary.json") || fs::exists(input / "status.json")) return add_run(input, input.string());
@@ -62,6 +64,7 @@ class Collector {
   }
 
  private:
+  // The variant of that name, added when new.
   Variant& variant(const std::string& name) {
     for (Variant& v : variants_)
       if (v.name == name) return v;
@@ -69,6 +72,7 @@ class Collector {
     return variants_.back();
   }
 
+  // Every cell of a sweep; the cells not done become notes.
   void add_sweep(const fs::path& folder) {
     const SweepRecord record = read_sweep(folder);
     if (baseline_.empty()) baseline_ = record.baseline;
@@ -97,6 +101,7 @@ class Collector {
     }
   }
 
+  // One run folder as its own variant.
   void add_run(const fs::path& folder, const std::string& name) {
     const std::string status = run_folder_status(folder);
     variant(name);
@@ -113,6 +118,7 @@ class Collector {
     add_done(name, seed, folder);
   }
 
+  // A finished run of a variant.
   void add_done(const std::string& name, std::uint64_t seed, const fs::path& folder) {
     Variant& v = variant(name);
     if (v.folder.empty()) v.folder = folder;
@@ -146,6 +152,7 @@ class Collector {
     return out;
   }
 
+  // One metric's rows: the baseline first, then the others with their paired tests.
   void add_metric_rows(const SweepMetric& metric, Comparison& out) {
     const std::size_t first = out.rows.size();
     std::vector<const Variant*> order;
@@ -172,6 +179,7 @@ class Collector {
     missing_.clear();
   }
 
+  // Marks the best mean among rows[first..].
   static void mark_best(std::vector<ComparisonRow>& rows, std::size_t first, bool higher) {
     ComparisonRow* best = nullptr;
     for (std::size_t k = first; k < rows.size(); ++k) {
@@ -198,6 +206,7 @@ std::string number(double x, int digits = 4) {
   return buf;
 }
 
+// A p-value: three decimals, or scientific below 0.001.
 std::string p_value(const std::optional<PairedTest>& test) {
   if (!test) return "";
   char buf[32];
@@ -205,12 +214,14 @@ std::string p_value(const std::optional<PairedTest>& test) {
   return buf;
 }
 
+// The parts with `separator` between them.
 std::string joined(const std::vector<std::string>& parts, const std::string& separator) {
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : separator) + p;
   return out;
 }
 
+// A CSV field, quoted when needed.
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -218,6 +229,7 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// A Markdown table cell with its pipes escaped.
 std::string md_cell(const std::string& s) {
   std::string out;
   for (char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);

@@ -7,6 +7,7 @@
 namespace horde {
 namespace {
 
+// The text without leading and trailing blanks.
 std::string trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string_view::npos) return "";
@@ -44,6 +45,7 @@ std::optional<std::vector<std::string>> call_arguments(const std::string& text, 
   return split_top_level(std::string_view(text).substr(name.size() + 1, text.size() - name.size() - 2));
 }
 
+// True when the whole text is an integer.
 bool is_integer(const std::string& s) {
   std::size_t used = 0;
   try {
@@ -54,6 +56,7 @@ bool is_integer(const std::string& s) {
   return used == s.size();
 }
 
+// The whole text as a number, if it is one.
 std::optional<double> number(const std::string& s) {
   std::size_t used = 0;
   try {
@@ -74,6 +77,7 @@ std::string shortest(double x) {
   return buf;
 }
 
+// The values of range(start, stop[, step]), integers when every argument is one.
 std::vector<std::string> range_values(const std::vector<std::string>& args, const std::string& text, std::string* error) {
   std::vector<std::string> out;
   auto fail = [&](const std::string& why) {

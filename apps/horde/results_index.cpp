@@ -20,6 +20,7 @@ constexpr const char* kSchema =
     "CREATE TABLE IF NOT EXISTS metrics (sweep TEXT NOT NULL, variant TEXT NOT NULL, seed INTEGER NOT NULL,"
     " metric TEXT NOT NULL, value REAL, PRIMARY KEY (sweep, variant, seed, metric));";
 
+// Now in UTC (ISO 8601).
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -39,18 +40,22 @@ class Statement {
   ~Statement() { sqlite3_finalize(stmt_); }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
+  // Binds text to parameter k.
   Statement& text(int k, const std::string& s) {
     sqlite3_bind_text(stmt_, k, s.c_str(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
     return *this;
   }
+  // Binds an integer to parameter k.
   Statement& integer(int k, std::uint64_t x) {
     sqlite3_bind_int64(stmt_, k, static_cast<sqlite3_int64>(x));
     return *this;
   }
+  // Binds a real to parameter k.
   Statement& real(int k, double x) {
     sqlite3_bind_double(stmt_, k, x);
     return *this;
   }
+  // Runs the statement to its end; std::runtime_error on failure.
   void run() {
     if (sqlite3_step(stmt_) != SQLITE_DONE) throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db_));
   }

@@ -86,11 +86,13 @@ class SweepRun {
   }
 
  private:
+  // Records a cell's status in status.json.
   void set_status(const ManifestCell& m, const std::string& status) {
     statuses_[m.cell.index] = status;
     write_cell_statuses(folder_, record_.cells, statuses_);
   }
 
+  // A cell ended: status, index row and a line (failures on stderr, with the log's last line).
   void finished(const ManifestCell& m, const CellOutcome& outcome) {
     set_status(m, outcome.status);
     index_.record(cell_row(record_, m.cell, outcome.status));

@@ -19,6 +19,7 @@ class SweepReader {
   SweepReader(const Spec& root, const std::string& path, Diagnostics& diagnostics)
       : root_(root), path_(path), diagnostics_(diagnostics) {}
 
+  // The plan, or nullopt when anything was wrong (all reported).
   std::optional<SweepPlan> read() {
     if (!root_.is_map()) {
       diagnostics_.error(root_.location(), "a sweep file is a map (base:, variants:, parameters:, seeds:, metrics:)");
@@ -41,6 +42,7 @@ class SweepReader {
   }
 
  private:
+  // base: the config path, made relative to the working folder.
   void read_base() {
     const Spec* base = root_.find("base");
     if (!base) {
@@ -63,6 +65,7 @@ class SweepReader {
     return out;
   }
 
+  // variants: name -> overrides.
   void read_variants() {
     const Spec* variants = root_.find("variants");
     if (!variants) return;
@@ -97,6 +100,7 @@ class SweepReader {
     return axis;
   }
 
+  // parameters: one variant per grid or zip combination.
   void read_parameters() {
     const Spec* parameters = root_.find("parameters");
     const Expansion expansion = read_expansion();
@@ -133,6 +137,7 @@ class SweepReader {
     return 0;
   }
 
+  // Zip needs lists of one length; false (reported) otherwise.
   bool zip_lengths_match(const std::vector<SweepAxis>& axes, const Spec& parameters) {
     for (const SweepAxis& a : axes) {
       if (a.values.size() == axes[0].values.size()) continue;
@@ -145,6 +150,7 @@ class SweepReader {
     return true;
   }
 
+  // expand: grid (the default) or zip.
   Expansion read_expansion() {
     const Spec* expand = root_.find("expand");
     if (!expand) return Expansion::grid;
@@ -155,6 +161,7 @@ class SweepReader {
     return Expansion::grid;
   }
 
+  // seeds: a list of integers or a sweep text; never empty.
   void read_seeds() {
     const Spec* seeds = root_.find("seeds");
     const KeyPath path = KeyPath().key("seeds");
@@ -175,6 +182,7 @@ class SweepReader {
     if (plan_.seeds.empty() && diagnostics_.error_count() == errors_before) diagnostics_.error(seeds->location(), path, "the seed list is empty");
   }
 
+  // One seed: an integer >= 0.
   void add_seed(const Spec& item, const std::string& text, const KeyPath& path) {
     std::size_t used = 0;
     long long seed = -1;
@@ -189,6 +197,7 @@ class SweepReader {
       plan_.seeds.push_back(static_cast<std::uint64_t>(seed));
   }
 
+  // metrics: summary.json path -> lower or higher.
   void read_metrics() {
     const Spec* metrics = root_.find("metrics");
     if (!metrics) return;
@@ -203,6 +212,7 @@ class SweepReader {
     }
   }
 
+  // baseline: a variant name (default: the first variant).
   void read_baseline() {
     if (plan_.variants.empty() && !diagnostics_.has_errors())
       diagnostics_.error(root_.location(), "no variants: give variants: or parameters:");

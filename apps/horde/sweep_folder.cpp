@@ -13,6 +13,7 @@ using nlohmann::json;
 
 namespace {
 
+// Now in UTC, for folder names.
 std::string utc_stamp() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -33,6 +34,7 @@ void write_file(const fs::path& file, const std::string& text) {
   fs::rename(temp, file);
 }
 
+// A whole JSON file; std::runtime_error naming it when missing or bad.
 json read_json_file(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": missing");
@@ -43,6 +45,7 @@ json read_json_file(const fs::path& file) {
   }
 }
 
+// One manifest line.
 json cell_json(const SweepCell& cell, const std::string& base, const fs::path& sweep) {
   return {{"index", cell.index},     {"variant", cell.variant}, {"seed", cell.seed},
           {"overrides", cell.overrides}, {"folder", cell.folder}, {"base", base},
