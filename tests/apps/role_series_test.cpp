@@ -224,6 +224,18 @@ TEST(RoleSeries, AShortSeriesBeatsTheWeakestOpponent) {
   EXPECT_GT(sum / 30, 0.8);
 }
 
+// The per-agent signals are usable by name in any function slot: the paper's reward written in
+// Lua from the environment's pieces learns exactly what the native weighted sum learns.
+TEST(RoleSeries, LuaReadsThePerAgentSignals) {
+  const SoccerConfig native("greedy_gq_3v3.yaml");
+  const SoccerConfig lua("greedy_gq_3v3.yaml",
+                         {"signals.paper_reward={lua: \"function(s) return s.ball_dx - 0.01 * s.cycles - 5 * s.crowded end\"}",
+                          "signals.goal_outcome={lua: \"function(s) return 100 * s.goal_for - 100 * s.goal_against end\"}"});
+  auto a = native.series(), b = lua.series();
+  EXPECT_TRUE(same_games(a->play(0), b->play(0)));
+  expect_same_learning(*a, *b);
+}
+
 // Every shipped soccer config compiles; each learning one plays a game.
 TEST(RoleSeries, ShippedConfigsCompileAndPlay) {
   for (const char* kind : {"greedy_gq", "off_pac", "hand_tuned", "scram", "static"})
