@@ -21,6 +21,21 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+// dir/<stem><k>_<n>.dat: a data file of run k.
+fs::path numbered_file(const fs::path& dir, const char* stem, std::size_t k, std::size_t n) {
+  std::string name(stem);
+  name.append(std::to_string(k)).append("_").append(std::to_string(n)).append(".dat");
+  return dir / name;
+}
+
+// The comma-separated fields of one CSV row (no quoting: Horde's CSV files need none).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream row(line);
+  for (std::string field; std::getline(row, field, ',');) f.push_back(field);
+  return f;
+}
+
 // The goal differences of a games.csv, in game order.
 std::vector<int> goal_differences(const fs::path& file) {
   std::ifstream in(file);
@@ -29,9 +44,7 @@ std::vector<int> goal_differences(const fs::path& file) {
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream row(line);
-    for (std::string field; std::getline(row, field, ',');) f.push_back(field);
+    const std::vector<std::string> f = csv_fields(line);
     if (f.size() < 5) throw std::runtime_error(file.string() + ": a row without a goal_difference column: " + line);
     out.push_back(std::stoi(f[4]));
   }
@@ -72,14 +85,14 @@ std::string series_script(const PlotRequest& r, const fs::path& dir) {
   std::ostringstream gd, wr;
   std::size_t k = 0;
   for (const fs::path& run : r.runs) {
-    const fs::path data = dir / ("series" + std::to_string(k) + ".dat");
+    const fs::path data = numbered_file(dir, "series", k, 0);
     write_bins(goal_differences(run / "games.csv"), r.bin_games, data);
     const std::string name = label(run, r.runs.size());
     gd << (k ? ", " : "") << quoted(data.string()) << " using 1:2 with linespoints lw 2 title " << quoted(name + ": learner");
     wr << (k ? ", " : "") << quoted(data.string()) << " using 1:3 with linespoints lw 2 title " << quoted(name + ": learner");
     if (fs::exists(run / "baseline.csv")) {
       const std::string team = baseline_team(run);
-      const fs::path base = dir / ("baseline" + std::to_string(k) + ".dat");
+      const fs::path base = numbered_file(dir, "baseline", k, 0);
       write_bins(goal_differences(run / "baseline.csv"), r.bin_games, base);
       gd << ", " << quoted(base.string()) << " using 1:2 with lines dt 2 lw 2 title " << quoted(name + ": " + team + ", same seeds");
       wr << ", " << quoted(base.string()) << " using 1:3 with lines dt 2 lw 2 title " << quoted(name + ": " + team + ", same seeds");
@@ -105,13 +118,11 @@ std::string metrics_script(const PlotRequest& r, const fs::path& dir) {
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {
-      std::vector<std::string> f;
-      std::stringstream row(line);
-      for (std::string field; std::getline(row, field, ',');) f.push_back(field);
+      const std::vector<std::string> f = csv_fields(line);
       if (f.size() != 4 || f[2] != r.metric) continue;
       auto [it, fresh] = files.try_emplace(f[1]);
-      const fs::path data = dir / ("m" + std::to_string(k) + "_" + std::to_string(files.size()) + ".dat");
       if (fresh) {
+        const fs::path data = numbered_file(dir, "m", k, files.size());
         it->second.open(data);
         lines << (lines.tellp() > 0 ? ", " : "") << quoted(data.string()) << " using 1:2 with lines title "
               << quoted(label(run, r.runs.size()) + ": " + f[1]);

@@ -10,8 +10,6 @@
 
 namespace horde {
 namespace fs = std::filesystem;
-namespace {
-
 std::string utc_timestamp() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -20,8 +18,6 @@ std::string utc_timestamp() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H-%M-%SZ", &tm);
   return buf;
 }
-
-}  // namespace
 
 RunRecord::RunRecord(const std::string& out, const std::string& config_name) {
   std::error_code ec;

@@ -12,6 +12,9 @@
 
 namespace horde {
 
+// Now in UTC as a folder name: 2026-12-19T21-40-00Z.
+std::string utc_timestamp();
+
 class RunRecord {
  public:
   // Creates the folder; std::runtime_error with the path and the reason when it cannot.

@@ -7,21 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/run_record.h"
+
 namespace horde {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Now in UTC, for folder names.
-std::string utc_stamp() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H-%M-%SZ", &tm);
-  return buf;
-}
 
 // Replaces `file` atomically with `text`.
 void write_file(const fs::path& file, const std::string& text) {
@@ -61,7 +53,7 @@ fs::path create_sweep_folder(const std::string& out, const std::string& name) {
     if (fs::exists(folder) && !fs::is_empty(folder, ec))
       throw std::runtime_error(out + ": the sweep folder exists and is not empty; refusing to overwrite it");
   } else {
-    const fs::path base = fs::path("sweeps") / name / utc_stamp();
+    const fs::path base = fs::path("sweeps") / name / utc_timestamp();
     folder = base;
     for (int k = 2; fs::exists(folder); ++k) folder = base.string() + "-" + std::to_string(k);
   }
