@@ -26,13 +26,11 @@ Rupee::Rupee(const RupeeParams& params)
   require_positive(kWhere, "alpha_h", alpha_h_);
   require_rate(kWhere, "beta0", beta0_);
   require_at_least_one(kWhere, "refresh_every", static_cast<long long>(params.refresh_every));
-  h_.assign(memory_, Real(0));
-  d_.assign(memory_, Real(0));
+  hd_.assign(memory_, Pair{});
 }
 
 void Rupee::reset() noexcept {
-  std::fill(h_.begin(), h_.end(), Real(0));
-  std::fill(d_.begin(), d_.end(), Real(0));
+  std::fill(hd_.begin(), hd_.end(), Pair{});
   kappa_ = 1;
   product_ = 0;
   tau_ = 0;
@@ -42,9 +40,9 @@ void Rupee::reset() noexcept {
 
 void Rupee::refresh() noexcept {
   double p = 0;
-  for (std::size_t i = 0; i < d_.size(); ++i) {
-    d_[i] = static_cast<Real>(kappa_ * d_[i]);
-    p += static_cast<double>(h_[i]) * d_[i];
+  for (Pair& x : hd_) {
+    x.d = static_cast<Real>(kappa_ * x.d);
+    p += static_cast<double>(x.h) * x.d;
   }
   kappa_ = 1;
   product_ = p;
@@ -65,7 +63,7 @@ double Rupee::begin_step() {
   const double beta = beta0_ / tau_;
   kappa_ *= 1 - beta;
   if (kappa_ == 0) {  // β = 1 (the first step): the old d̄ is forgotten entirely
-    std::fill(d_.begin(), d_.end(), Real(0));
+    for (Pair& x : hd_) x.d = 0;
     kappa_ = 1;
     product_ = 0;
   } else if (kappa_ < kSmallestScale) {
@@ -79,8 +77,8 @@ Real Rupee::end_step(const SparseVector& phi, double h_phi, double p) {
   for (std::size_t k = 0; k < phi.size(); ++k) {
     const Index i = phi.index(k);
     const Real dh = static_cast<Real>(h_cut * phi.value(k));
-    h_[i] += dh;
-    p += static_cast<double>(dh) * d_[i];
+    hd_[i].h += dh;
+    p += static_cast<double>(dh) * hd_[i].d;
   }
   product_ = p;
   if (++steps_ % refresh_every_ == 0) refresh();  // bound the drift of P
@@ -89,9 +87,7 @@ Real Rupee::end_step(const SparseVector& phi, double h_phi, double p) {
 }
 
 template <class Self, class Archive>
-void Rupee::fields(Self& self, Archive& a) {
-  a.sparse(self.h_);  // zero outside the features the demon has seen
-  a.sparse(self.d_);
+void Rupee::scalars(Self& self, Archive& a) {
   a.io(self.kappa_);
   a.io(self.product_);
   a.io(self.tau_);
@@ -99,8 +95,26 @@ void Rupee::fields(Self& self, Archive& a) {
   a.io(self.steps_);
 }
 
-void Rupee::save(StateWriter& out) const { fields(*this, out); }
+// h and D go to the checkpoint as two sparse vectors (zero outside the features the demon has
+// seen), as they did when they were stored apart.
+void Rupee::save(StateWriter& out) const {
+  std::vector<Real> h(hd_.size()), d(hd_.size());
+  for (std::size_t i = 0; i < hd_.size(); ++i) {
+    h[i] = hd_[i].h;
+    d[i] = hd_[i].d;
+  }
+  out.sparse(h);
+  out.sparse(d);
+  scalars(*this, out);
+}
 
-void Rupee::load(StateReader& in) { fields(*this, in); }
+void Rupee::load(StateReader& in) {
+  std::vector<Real> h(hd_.size()), d(hd_.size());
+  in.sparse(h);
+  in.sparse(d);
+  if (h.size() != hd_.size() || d.size() != hd_.size()) in.fail("a RUPEE monitor of another size");
+  for (std::size_t i = 0; i < hd_.size(); ++i) hd_[i] = Pair{h[i], d[i]};
+  scalars(*this, in);
+}
 
 }  // namespace horde

@@ -44,15 +44,15 @@ class Rupee {
   Real value() const noexcept { return value_; }          // RUPEE after the last update
   Real alpha_h() const noexcept { return alpha_h_; }      // α_h in use
   Real beta0() const noexcept { return beta0_; }          // β₀ in use
-  Real h_at(Index i) const noexcept { return h_[i]; }     // h_i (for tests)
-  Real dbar_at(Index i) const noexcept { return kappa_ * d_[i]; }  // d̄_i (for tests)
+  Real h_at(Index i) const noexcept { return hd_[i].h; }  // h_i (for tests)
+  Real dbar_at(Index i) const noexcept { return kappa_ * hd_[i].d; }  // d̄_i (for tests)
   void save(StateWriter& out) const;  // h, d̄ and the running scalars (checkpoints)
   void load(StateReader& in);         // restores what save() wrote
 
  private:
   void refresh() noexcept;  // D *= κ, κ = 1, P = Σ h_i D_i exactly
   template <class Self, class Archive>
-  static void fields(Self& self, Archive& archive);  // the members save() and load() move
+  static void scalars(Self& self, Archive& archive);  // the running scalars save() and load() move after h and D
   double begin_step();  // τ, β, κ of this step; returns β/κ (D_i += that·δ·e_i)
   Real end_step(const SparseVector& phi, double h_phi, double p);  // h's φ correction, P, RUPEE
 
@@ -60,8 +60,12 @@ class Rupee {
   Real alpha_h_;
   Real beta0_;
   std::uint64_t refresh_every_;
-  std::vector<Real> h_;   // h
-  std::vector<Real> d_;   // D, with d̄ = κ·D
+  // h_i and D_i side by side (d̄ = κ·D): a step reads and writes both at each trace entry, so
+  // one cache line serves both (with two vectors a large trace touched twice the lines).
+  struct Pair {
+    Real h = 0, d = 0;
+  };
+  std::vector<Pair> hd_;
   double kappa_ = 1;      // common scale of d̄
   double product_ = 0;    // P = Σ h_i D_i
   double tau_ = 0;        // τ
@@ -71,18 +75,21 @@ class Rupee {
 
 template <class ForEachEntry>
 Real Rupee::update_entries(Real delta, const SparseVector& phi, ForEachEntry&& for_each_entry) {
-  const double h_phi = phi.dot(h_.data());  // h before this step
+  Real h_phi_sum = 0;  // hᵀφ before this step, summed as SparseVector::dot sums
+  for (std::size_t k = 0; k < phi.size(); ++k) h_phi_sum += hd_[phi.index(k)].h * phi.value(k);
+  const double h_phi = h_phi_sum;
   const double d_step = begin_step() * delta;  // D_i += d_step·e_i
   const double h_step = alpha_h_ * delta;                // h_i += h_step·e_i
   // P = Σ h_i D_i follows every change: (h + Δh)(D + ΔD) − hD = hΔD + Δh(D + ΔD).
   double p = product_;
   for_each_entry([&](Index i, Real ei) {
+    Pair& x = hd_[i];
     const Real dd = static_cast<Real>(d_step * ei);
-    d_[i] += dd;
-    p += static_cast<double>(h_[i]) * dd;
+    x.d += dd;
+    p += static_cast<double>(x.h) * dd;
     const Real dh = static_cast<Real>(h_step * ei);
-    h_[i] += dh;
-    p += static_cast<double>(dh) * d_[i];
+    x.h += dh;
+    p += static_cast<double>(dh) * x.d;
   });
   return end_step(phi, h_phi, p);
 }
