@@ -11,6 +11,20 @@
 namespace horde {
 namespace {
 
+// Whether `text` is UTF-8: no stray continuation byte, no truncated sequence, no byte C0, C1 or F5-FF.
+bool valid_utf8(const std::string& text) {
+  for (std::size_t k = 0; k < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    const std::size_t extra = byte < 0x80 ? 0 : (byte >> 5) == 0x6 ? 1 : (byte >> 4) == 0xE ? 2 : (byte >> 3) == 0x1E ? 3 : 4;
+    if (extra == 4 || byte == 0xC0 || byte == 0xC1 || byte > 0xF4) return false;
+    if (extra > 0 && k + extra >= text.size()) return false;
+    for (std::size_t j = 1; j <= extra; ++j)
+      if ((static_cast<unsigned char>(text[k + j]) & 0xC0) != 0x80) return false;
+    k += extra + 1;
+  }
+  return true;
+}
+
 // Bounds print as written by people: 0 and 1, not 0.0 and 1.0.
 std::string bound_text(double value) {
   if (std::isfinite(value) && std::floor(value) == value && std::fabs(value) < 1e15) {
@@ -140,8 +154,14 @@ class Validator {
   }
 
   bool valid_name(const std::string& name, const SourceLocation& where, const KeyPath& path, const std::string& what) {
+    if (!valid_utf8(name)) {
+      diagnostics_.error(where, path, what + " name is not valid UTF-8 (it would break the CSV records)");
+      return false;
+    }
     std::string problem;
     if (name.empty()) problem = "must not be empty";
+    else if (name.find_first_of(",\"\n\r") != std::string::npos)
+      problem = "must not contain a comma, a double quote or a line break (it would break the CSV records)";
     else if (name.find_first_of("[]") != std::string::npos) problem = "must not contain '[' or ']'";
     else if (name.find_first_not_of("0123456789") == std::string::npos) problem = "must not be a number (it would read as a list index)";
     else if (name.find_first_of(" \t\n=") != std::string::npos) problem = "must not contain spaces or '='";

@@ -86,6 +86,21 @@ TEST(Schema, KeyedListsUseNamesInPathsAndRejectDuplicates) {
             "5 errors\n");
 }
 
+TEST(Schema, KeyedNamesThatWouldBreakCsvRecordsAreRefused) {
+  // Demon names become CSV fields (metrics.csv, episodes.csv columns): no comma, quote, line break or bad UTF-8.
+  const Schema schema = Schema::list(Schema::record({required("name", Schema::string())})).keyed_by("name", "demon");
+  EXPECT_EQ(check("- {name: 'a,b'}\n- {name: 'say \"hi\"'}\n- {name: \"x\\ny\"}\n- {name: caf\xe9}\n- {name: caf\xc3\xa9}\n",
+                  schema),
+            "s.yaml:1:10: error: [0].name: demon name 'a,b' must not contain a comma, a double quote or a line break "
+            "(it would break the CSV records)\n"
+            "s.yaml:2:10: error: [1].name: demon name 'say \"hi\"' must not contain a comma, a double quote or a line "
+            "break (it would break the CSV records)\n"
+            "s.yaml:3:10: error: [2].name: demon name 'x\ny' must not contain a comma, a double quote or a line break "
+            "(it would break the CSV records)\n"
+            "s.yaml:4:10: error: [3].name: demon name is not valid UTF-8 (it would break the CSV records)\n"
+            "4 errors\n");
+}
+
 TEST(Schema, TypedMapsTakeTheirParametersFromTheRegistry) {
   SchemaRegistry registry;
   registry.add("tile_coder", {defaulted("tilings", Schema::integer().at_least(1), Spec::integer(8))});
