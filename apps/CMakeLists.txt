@@ -41,7 +41,7 @@ file(GLOB HORDE_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/horde
 list(FILTER HORDE_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(horde_app STATIC ${HORDE_APP_SOURCES} ${HORDE_BUILD_INFO})
 add_dependencies(horde_app horde_build_info)
-target_compile_definitions(horde_app PRIVATE HORDE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(horde_app PRIVATE HORDE_BUILD_TYPE="${CMAKE_BUILD_TYPE}" HORDE_VERSION="${PROJECT_VERSION}")
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SQLite3 REQUIRED)
 target_link_libraries(horde_app PUBLIC horde_dsl horde_soccer nlohmann_json::nlohmann_json SQLite::SQLite3)

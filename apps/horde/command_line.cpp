@@ -6,7 +6,7 @@ namespace horde {
 namespace {
 
 const std::vector<std::string> kCommands = {"run",    "sweep", "run-cell",     "report", "evaluate", "plot",
-                                            "check",  "print-config", "diff",   "list",     "help"};
+                                            "check",  "print-config", "diff",   "list",     "help", "version"};
 
 bool is_override(const std::string& arg) {
   if (arg.empty()) return false;
@@ -53,54 +53,104 @@ void check_sweep_options(const CommandLine& c) {
   if (c.command == "report" && c.positional.empty()) throw UsageError("report: expected one or more sweep or run folders");
 }
 
+// The help text's command lines: the command each block belongs to, and the block.
+const std::vector<std::pair<std::string, std::string>> kUsage = {
+    {"run",
+     "  run CONFIG [overrides] [--out DIR] [--threads N] [--quiet]\n"
+     "                         learn every demon of CONFIG; results in <run.record.folder>/<config>/<time>/\n"
+     "                         (run.record.folder defaults to runs; or --out DIR); a config error makes no folder\n"},
+    {"run",
+     "  run --resume DIR [--threads N] [--quiet]\n"
+     "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"},
+    {"run",
+     "  run -m CONFIG key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
+     "                         the same as sweep: one run per combination and seed\n"},
+    {"sweep",
+     "  sweep SWEEP.yaml [--jobs N] [--out DIR]    run every (variant, seed) cell of a sweep file, N at a time,\n"
+     "                         into sweeps/<name>/<time>/ (or --out); then print and write the report\n"},
+    {"sweep",
+     "  sweep BASE.yaml -m key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
+     "                         a sweep from the command line (comma lists, range(a,b[,step]), choice(a,b); grid)\n"},
+    {"sweep", "  sweep --resume DIR [--jobs N]    rerun only the cells of a sweep folder that are not done\n"},
+    {"sweep", "  sweep SWEEP.yaml --emit FILE     write the cell list (JSONL) and the sweep folder, run nothing\n"},
+    {"run-cell",
+     "  run-cell MANIFEST --index I      run cell I of a manifest into its sweep folder (Slurm arrays, GNU parallel)\n"},
+    {"report",
+     "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
+     "                         writes report.md and report.csv\n"},
+    {"evaluate",
+     "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
+     "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
+     "                         held-out games (default 100 from game 1000000) beside its baseline\n"},
+    {"plot",
+     "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
+     "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
+     "                         bin beside its baseline, else a metrics.csv metric per demon; runs overlaid\n"},
+    {"check", "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"},
+    {"print-config",
+     "  print-config CONFIG [overrides] [--provenance]\n"
+     "                         the resolved config as canonical YAML (with the origin of every value)\n"},
+    {"diff",
+     "  diff A B [overrides]             key-by-key difference of two resolved configs (files or run folders);\n"
+     "                         exits 0 when they are equal, 1 when they differ, 2 on bad input (as diff(1))\n"},
+    {"list", "  list [SECTION]                   registered learners, policies, functions, feature maps, environments\n"},
+    {"help", "  help [COMMAND]                   this text (COMMAND --help: that command's lines only)\n"},
+    {"version", "  --version                        the program's version and the git commit it was built from\n"},
+};
+
+const char* const kOverridesHelp =
+    "overrides (Hydra style): key=value sets an existing key, +key=value adds one, ++key=value sets or adds,\n"
+    "~key deletes; paths are dotted, lists by index or by name: demons.role.answer.lambda=0.4, demons[0].name=x\n";
+
+// Whether a command takes overrides (its help then ends with how to write them).
+bool takes_overrides(const std::string& command) {
+  return command == "run" || command == "sweep" || command == "check" || command == "print-config" || command == "diff";
+}
+
+bool is_help_flag(const std::string& arg) { return arg == "--help" || arg == "-h"; }
+
 }  // namespace
 
 std::string usage() {
-  return "usage: horde COMMAND [ARGS] [key=value ...] [options]\n"
-         "\n"
-         "commands:\n"
-         "  run CONFIG [overrides] [--out DIR] [--threads N] [--quiet]\n"
-         "                         learn every demon of CONFIG; results in runs/<config>/<time>/ (or --out)\n"
-         "  run --resume DIR [--threads N] [--quiet]\n"
-         "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"
-         "  run -m CONFIG key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
-         "                         the same as sweep: one run per combination and seed\n"
-         "  sweep SWEEP.yaml [--jobs N] [--out DIR]    run every (variant, seed) cell of a sweep file, N at a time,\n"
-         "                         into sweeps/<name>/<time>/ (or --out); then print and write the report\n"
-         "  sweep BASE.yaml -m key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
-         "                         a sweep from the command line (comma lists, range(a,b[,step]), choice(a,b); grid)\n"
-         "  sweep --resume DIR [--jobs N]    rerun only the cells of a sweep folder that are not done\n"
-         "  sweep SWEEP.yaml --emit FILE     write the cell list (JSONL) and the sweep folder, run nothing\n"
-         "  run-cell MANIFEST --index I      run cell I of a manifest into its sweep folder (Slurm arrays, GNU parallel)\n"
-         "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
-         "                         writes report.md and report.csv\n"
-         "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
-         "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
-         "                         held-out games (default 100 from game 1000000) beside its baseline\n"
-         "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
-         "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
-         "                         bin beside its baseline, else a metrics.csv metric per demon; runs overlaid\n"
-         "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"
-         "  print-config CONFIG [overrides] [--provenance]\n"
-         "                         the resolved config as canonical YAML (with the origin of every value)\n"
-         "  diff A B [overrides]             key-by-key difference of two resolved configs\n"
-         "  list [SECTION]                   registered learners, policies, functions, feature maps, environments\n"
-         "  help                             this text\n"
-         "\n"
-         "overrides (Hydra style): key=value sets an existing key, +key=value adds one, ++key=value sets or adds,\n"
-         "~key deletes; paths are dotted, lists by index or by name: demons.role.answer.lambda=0.4, demons[0].name=x\n";
+  std::string text = "usage: horde COMMAND [ARGS] [key=value ...] [options]\n\ncommands:\n";
+  for (const auto& [command, lines] : kUsage) text += lines;
+  return text + "\n" + kOverridesHelp;
+}
+
+std::string command_usage(const std::string& command) {
+  std::string text = "usage:\n";
+  for (const auto& [name, lines] : kUsage)
+    if (name == command) text += lines;
+  if (takes_overrides(command)) text += std::string("\n") + kOverridesHelp;
+  return text;
 }
 
 CommandLine parse_command_line(int argc, char** argv) {
   CommandLine c;
   if (argc < 2) throw UsageError("missing command");
   c.command = argv[1];
-  if (c.command == "--help" || c.command == "-h") c.command = "help";
+  if (is_help_flag(c.command)) c.command = "help";
+  if (c.command == "--version") c.command = "version";
   if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
     throw UsageError("unknown command '" + c.command +
                      "' (expected one of: run, sweep, run-cell, report, evaluate, plot, check, print-config, diff, "
-                     "list, help)");
+                     "list, help, --version)");
   c.args.assign(argv, argv + argc);
+  // COMMAND --help, wherever it stands: that command's help, whatever else the line holds.
+  for (int i = 2; i < argc; ++i) {
+    if (!is_help_flag(argv[i]) || c.command == "help") continue;
+    c.help = true;
+    return c;
+  }
+  if (c.command == "help" || c.command == "version") {
+    if (c.command == "help" && argc == 3 && is_help_flag(argv[2])) return c;
+    if (argc > 3 || (argc == 3 && (c.command == "version" ||
+                                   std::find(kCommands.begin(), kCommands.end(), argv[2]) == kCommands.end())))
+      throw UsageError(c.command == "version" ? "--version takes no arguments"
+                                              : "help: expected at most one COMMAND, got '" + std::string(argv[2]) + "'");
+    if (argc == 3) c.positional.push_back(argv[2]);
+    return c;
+  }
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -134,8 +184,6 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
       c.quiet = true;
-    } else if (arg == "--help" || arg == "-h") {
-      c.command = "help";
     } else if (arg.rfind("--", 0) == 0) {
       throw UsageError("unknown option '" + arg + "'");
     } else if (is_override(arg)) {

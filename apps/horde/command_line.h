@@ -17,9 +17,10 @@ class UsageError : public std::runtime_error {
 
 struct CommandLine {
   std::string command;                 // run, sweep, run-cell, report, evaluate, plot, check, print-config, diff,
-                                       // list, help
+                                       // list, help, version (--version)
+  bool help = false;                   // COMMAND --help: print that command's usage, run nothing
   std::vector<std::string> args;       // argv as given, the program first (recorded by sweeps)
-  std::vector<std::string> positional; // config paths (diff: two), list: a section, report/plot: folders
+  std::vector<std::string> positional; // config paths (diff: two), list: a section, report/plot: folders, help: a command
   std::vector<std::string> overrides;  // in command-line order
   std::string out;                     // --out DIR
   std::string resume;                  // --resume DIR
@@ -40,5 +41,7 @@ CommandLine parse_command_line(int argc, char** argv);
 
 // The help text.
 std::string usage();
+// The usage lines of one command (`horde COMMAND --help`, `horde help COMMAND`).
+std::string command_usage(const std::string& command);
 
 }  // namespace horde

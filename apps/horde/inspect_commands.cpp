@@ -1,5 +1,6 @@
 // horde check, print-config, diff and list: commands that read configs and registries and
 // write nothing but their output.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -160,15 +161,27 @@ int print_config_command(const CommandLine& c) {
   return 0;
 }
 
+namespace {
+
+// The config a diff side names: a config file, or a run folder's recorded config.yaml.
+std::string diff_side(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) return path;
+  const std::filesystem::path recorded = std::filesystem::path(path) / "config.yaml";
+  if (!std::filesystem::exists(recorded)) throw UsageError(path + ": a folder without config.yaml is not a run folder");
+  return recorded.string();
+}
+
+}  // namespace
+
 int diff_command(const CommandLine& c) {
-  LoadedHorde a = load_horde(c.positional[0], c.overrides, false);
-  LoadedHorde b = load_horde(c.positional[1], c.overrides, false);
+  LoadedHorde a = load_horde(diff_side(c.positional[0]), c.overrides, false);
+  LoadedHorde b = load_horde(diff_side(c.positional[1]), c.overrides, false);
   if (!a.ok()) return report_errors(a);
   if (!b.ok()) return report_errors(b);
   const auto lines = diff_specs(a.config.spec, b.config.spec);
   for (const auto& line : lines) std::cout << line << "\n";
   if (lines.empty()) std::cout << "no differences\n";
-  return 0;
+  return lines.empty() ? 0 : 1;  // as diff(1): 0 equal, 1 different, 2 bad input
 }
 
 int list_command(const CommandLine& c) {

@@ -17,10 +17,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (c.command == "help") {
-      std::cout << usage();
+    if (c.help) {
+      std::cout << command_usage(c.command);
       return 0;
     }
+    if (c.command == "help") {
+      std::cout << (c.positional.empty() ? usage() : command_usage(c.positional[0]));
+      return 0;
+    }
+    if (c.command == "version") return version_command(c);
     if (c.command == "sweep" || (c.command == "run" && c.multirun)) return sweep_command(c);
     if (c.command == "run") return run_command(c);
     if (c.command == "evaluate") return evaluate_command(c);
