@@ -56,6 +56,7 @@ pid_t start_cell(const std::string& program, const ManifestCell& cell) {
 }
 
 CellOutcome outcome_of(int raw) {
+  if (WIFEXITED(raw) && WEXITSTATUS(raw) == kInterruptedExit) return {"interrupted", kInterruptedExit};
   if (WIFEXITED(raw)) return {WEXITSTATUS(raw) == 0 ? "done" : "failed", WEXITSTATUS(raw)};
   return {"killed", WIFSIGNALED(raw) ? WTERMSIG(raw) : -1};
 }

@@ -20,7 +20,8 @@ namespace horde {
 
 // How a cell's process ended.
 struct CellOutcome {
-  std::string status;  // done, failed (exit status 1 or 2), killed (by a signal), interrupted (stopped by the sweep)
+  std::string status;  // done, failed (exit status 1 or 2), killed (by a signal), interrupted (exit status 130, or
+                       // stopped by the sweep)
   int exit_code = 0;   // its exit status, or the signal that killed it
 };
 

@@ -6,6 +6,9 @@
 
 namespace horde {
 
+// The exit status of a run or sweep stopped by SIGINT/SIGTERM (128 + SIGINT, as shells report it).
+inline constexpr int kInterruptedExit = 130;
+
 // Raised by SIGINT/SIGTERM while an InterruptGuard lives.
 extern std::atomic<bool> interrupted;
 

@@ -11,6 +11,8 @@
 
 #include "apps/horde/build_info.h"
 #include "apps/horde/commands.h"
+#include "apps/horde/csv_log.h"
+#include "apps/horde/episode_log.h"
 #include "apps/horde/json_writer.h"
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
@@ -49,6 +51,27 @@ struct Session {
   Totals totals;
   std::int64_t checkpoint_step = -1;  // step of the last checkpoint written or resumed from
   bool resumed = false;
+  std::unique_ptr<EpisodeLog> episode_log;  // the control demons' returns per episode
+  std::unique_ptr<CsvLog> episodes;         // episodes.csv
+  std::unique_ptr<CsvLog> timing;           // timing.csv: step,wall_time every log interval
+};
+
+// Where the run's files stood at a checkpoint (bytes; the experience also in records).
+struct FileOffsets {
+  std::uint64_t metrics = 0, experience = 0, experience_records = 0, episodes = 0, timing = 0;
+};
+
+// Seconds of learning: those of the run before this process (resumed runs) plus this process's.
+class RunClock {
+ public:
+  explicit RunClock(double before) : before_(before), start_(std::chrono::steady_clock::now()) {}
+  double operator()() const {
+    return before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double before_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 bool wants_rupee(const RunSettings& run) {
@@ -68,7 +91,24 @@ void write_metrics(MetricsWriter& metrics, const Horde& horde, const std::vector
   }
 }
 
-void write_summary(const RunRecord& record, const Horde& horde, const Totals& t, const std::string& status) {
+// timing.csv: one row "step,wall_time" (seconds since the run began, 3 decimals).
+void write_timing(CsvLog& timing, std::uint64_t step, double seconds) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%llu,%.3f", static_cast<unsigned long long>(step), seconds);
+  timing.line(buf);
+}
+
+// The mean returns of a control demon: over every episode and over the last tenth.
+void write_returns(JsonWriter& json, const EpisodeLog& log, const std::string& demon) {
+  const std::size_t n = log.episodes(), tail = std::max<std::size_t>(1, n / 10);
+  for (std::size_t k = 0; k < log.control_demons(); ++k) {
+    if (log.demon_name(k) != demon || n == 0) continue;
+    json.field("mean_return", log.mean_return_last(k, n)).field("mean_return_last_tenth", log.mean_return_last(k, tail));
+  }
+}
+
+void write_summary(const RunRecord& record, const Horde& horde, const Totals& t, const EpisodeLog& episodes,
+                   const std::string& status) {
   std::ostringstream text;
   JsonWriter json(text);
   json.begin_object()
@@ -99,6 +139,7 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
         .field("mean_abs_td_error", t.steps ? t.abs_delta_sum[d] / static_cast<double>(t.steps) : 0.0)
         .field("ude", static_cast<double>(r.ude));
     if (horde.monitors_rupee()) json.field("rupee", static_cast<double>(r.rupee));
+    write_returns(json, episodes, demons[d].decl.name);
     json.end_object();
   }
   json.end_array().end_object();
@@ -106,18 +147,22 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
 }
 
 
-// The run's own part of a checkpoint, after the Horde's: totals and where the files stood.
-template <class Archive, class T, class U>
-void run_fields(Archive& a, T& totals, U& metrics_bytes, U& experience_bytes, U& experience_records) {
+// The run's own part of a checkpoint, after the Horde's: totals, episode returns and where
+// the files stood.
+template <class Archive>
+void run_fields(Archive& a, Totals& totals, FileOffsets& files, EpisodeLog& episodes) {
   a.section("run");
   a.io(totals.steps);
   a.io(totals.episodes);
   a.io(totals.seconds);
   a.io(totals.abs_delta_sum);
   a.io(totals.episode_lengths);
-  a.io(metrics_bytes);
-  a.io(experience_bytes);
-  a.io(experience_records);
+  a.io(files.metrics);
+  a.io(files.experience);
+  a.io(files.experience_records);
+  a.io(files.episodes);
+  a.io(files.timing);
+  episodes.fields(a);
 }
 
 // checkpoint/state.bin: the whole Horde, then the run's totals and file offsets. Replaced
@@ -128,30 +173,89 @@ void write_checkpoint(Session& s, double seconds) {
   totals.steps = s.horde->steps();
   totals.episodes = s.horde->episodes();
   totals.seconds = seconds;
-  std::uint64_t metrics_bytes = s.metrics->bytes();
-  std::uint64_t experience_bytes = s.experience ? s.experience->bytes() : 0;
-  std::uint64_t experience_records = s.experience ? s.experience->records() : 0;
+  FileOffsets files{s.metrics->bytes(), s.experience ? s.experience->bytes() : 0,
+                    s.experience ? s.experience->records() : 0, s.episodes->bytes(), s.timing->bytes()};
   StateWriter out(s.record.checkpoint_file(), s.config_hash);
   s.horde->save(out);
-  run_fields(out, totals, metrics_bytes, experience_bytes, experience_records);
+  run_fields(out, totals, files, *s.episode_log);
   out.commit();
   s.checkpoint_step = static_cast<std::int64_t>(totals.steps);
   s.record.set_status("running", "", totals.steps, s.checkpoint_step);
 }
 
-// The step loop, shared by fresh and resumed runs; writes summary.json and status.json.
+// One step: learn, then record the experience, the episode, the totals, the log and the checkpoint.
+void step_once(Session& s, const RunClock& clock) {
+  Horde& horde = *s.horde;
+  const RunSettings& run = s.run;
+  const std::uint64_t length = horde.episode_steps() + 1;
+  horde.step();
+  if (s.experience) s.experience->record(horde);
+  s.episode_log->after_step(horde, length, clock(), *s.episodes);
+  if (horde.episode_ended()) s.totals.episode_lengths.push_back(length);
+  for (std::size_t d = 0; d < s.totals.abs_delta_sum.size(); ++d)
+    s.totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
+  if (horde.steps() % run.log_interval == 0) {
+    write_metrics(*s.metrics, horde, run.metrics);
+    write_timing(*s.timing, horde.steps(), clock());
+  }
+  if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, clock());
+}
+
+// The reason an interrupted run records; it checkpoints first when the run checkpoints.
+std::string stop_on_interrupt(Session& s, const RunClock& clock) {
+  std::string reason = "interrupted (SIGINT/SIGTERM) at step " + std::to_string(s.horde->steps());
+  if (s.run.checkpoint_every > 0) {
+    if (static_cast<std::int64_t>(s.horde->steps()) != s.checkpoint_step) write_checkpoint(s, clock());
+    reason += "; resume with: horde run --resume " + s.record.folder().string();
+  }
+  return reason;
+}
+
+// After the loop: the last log line, every file flushed, summary.json and status.json.
+void close_records(Session& s, const RunClock& clock, const std::string& status, const std::string& reason) {
+  Horde& horde = *s.horde;
+  s.totals.steps = horde.steps();
+  s.totals.episodes = horde.episodes();
+  s.totals.seconds = clock();
+  if (horde.steps() % s.run.log_interval != 0 && horde.steps() > 0) {
+    write_metrics(*s.metrics, horde, s.run.metrics);
+    write_timing(*s.timing, horde.steps(), s.totals.seconds);
+  }
+  s.metrics->flush();
+  s.episodes->flush();
+  s.timing->flush();
+  if (s.experience) s.experience->flush();
+  write_summary(s.record, horde, s.totals, *s.episode_log, status);
+  s.record.set_status(status, reason, s.totals.steps, s.checkpoint_step);
+}
+
+// The console's last lines: totals, the mean episode length and returns over the last tenth.
+void print_outcome(const Session& s, const std::string& status, const std::string& reason) {
+  const Totals& totals = s.totals;
+  std::cout << "run " << status << ": " << totals.steps << " steps, " << totals.episodes << " episodes, "
+            << s.horde->model().demons().size() << " demons in " << totals.seconds << " s\n";
+  if (!totals.episode_lengths.empty()) {
+    const std::size_t n = totals.episode_lengths.size(), tail = std::max<std::size_t>(1, n / 10);
+    double last = 0;
+    for (std::size_t k = n - tail; k < n; ++k) last += static_cast<double>(totals.episode_lengths[k]);
+    std::cout << "mean steps per episode, last " << tail << " episodes: " << last / static_cast<double>(tail) << "\n";
+    for (std::size_t k = 0; k < s.episode_log->control_demons(); ++k)
+      std::cout << "mean return of " << s.episode_log->demon_name(k) << ", last " << tail
+                << " episodes: " << s.episode_log->mean_return_last(k, tail) << "\n";
+  }
+  if (status != "done") std::cerr << "horde: run " << status << ": " << reason << "\n";
+  std::cout << "results: " << s.record.folder().string() << "\n";
+}
+
+// The step loop, shared by fresh and resumed runs; writes summary.json and status.json. The
+// exit status: 0 done, 1 failed, 130 interrupted.
 int learn(Session& s, const CommandLine& c) {
   Horde& horde = *s.horde;
   const RunSettings& run = s.run;
-  Totals& totals = s.totals;
   Progress progress(run.steps, !c.quiet);
   InterruptGuard guard;
   std::string status = "done", reason;
-  const double seconds_before = totals.seconds;
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  const RunClock clock(s.totals.seconds);
   try {
     if (!s.resumed) {
       horde.start();
@@ -159,22 +263,11 @@ int learn(Session& s, const CommandLine& c) {
     }
     while ((run.steps == 0 || horde.steps() < run.steps) && (run.episodes == 0 || horde.episodes() < run.episodes)) {
       if (interrupted) {
-        status = "failed";
-        reason = "interrupted (SIGINT/SIGTERM) at step " + std::to_string(horde.steps());
-        if (run.checkpoint_every > 0) {
-          if (static_cast<std::int64_t>(horde.steps()) != s.checkpoint_step) write_checkpoint(s, elapsed());
-          reason += "; resume with: horde run --resume " + s.record.folder().string();
-        }
+        status = "interrupted";
+        reason = stop_on_interrupt(s, clock);
         break;
       }
-      const std::uint64_t before = horde.episode_steps();
-      horde.step();
-      if (s.experience) s.experience->record(horde);
-      if (horde.episode_ended()) totals.episode_lengths.push_back(before + 1);
-      for (std::size_t d = 0; d < totals.abs_delta_sum.size(); ++d)
-        totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
-      if (horde.steps() % run.log_interval == 0) write_metrics(*s.metrics, horde, run.metrics);
-      if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, elapsed());
+      step_once(s, clock);
       progress.update(horde.steps(), horde.episodes());
     }
   } catch (const EndOfExperience&) {
@@ -183,25 +276,10 @@ int learn(Session& s, const CommandLine& c) {
     status = "failed";
     reason = e.what();
   }
-  totals.steps = horde.steps();
-  totals.episodes = horde.episodes();
-  totals.seconds = elapsed();
-  progress.finish(totals.steps, totals.episodes);
-  if (horde.steps() % run.log_interval != 0 && horde.steps() > 0) write_metrics(*s.metrics, horde, run.metrics);
-  s.metrics->flush();
-  if (s.experience) s.experience->flush();
-  write_summary(s.record, horde, totals, status);
-  s.record.set_status(status, reason, totals.steps, s.checkpoint_step);
-  std::cout << "run " << status << ": " << totals.steps << " steps, " << totals.episodes << " episodes, "
-            << horde.model().demons().size() << " demons in " << totals.seconds << " s\n";
-  if (!totals.episode_lengths.empty()) {
-    const std::size_t n = totals.episode_lengths.size(), tail = std::max<std::size_t>(1, n / 10);
-    double last = 0;
-    for (std::size_t k = n - tail; k < n; ++k) last += static_cast<double>(totals.episode_lengths[k]);
-    std::cout << "mean steps per episode, last " << tail << " episodes: " << last / static_cast<double>(tail) << "\n";
-  }
-  if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
-  std::cout << "results: " << s.record.folder().string() << "\n";
+  progress.finish(horde.steps(), horde.episodes());
+  close_records(s, clock, status, reason);
+  print_outcome(s, status, reason);
+  if (status == "interrupted") return kInterruptedExit;
   return status == "done" ? 0 : 1;
 }
 
@@ -213,7 +291,7 @@ void require_checkpointable(const RunSettings& run, const Environment& env) {
 }
 
 int resume_run(const CommandLine& c) {
-  Session s{RunRecord::reopen(c.resume), {}, {}, 0, {}, {}, {}, {}, -1, true};
+  Session s{RunRecord::reopen(c.resume), {}, {}, 0, {}, {}, {}, {}, -1, true, {}, {}, {}};
   const std::string yaml = s.record.read_text("config.yaml");
   if (yaml.empty()) throw std::runtime_error(s.record.path("config.yaml").string() + ": missing; cannot resume");
   s.config_hash = hash_name(yaml);
@@ -230,15 +308,18 @@ int resume_run(const CommandLine& c) {
   if (auto* source = dynamic_cast<ActionSource*>(&env)) s.horde->set_action_source(source);
   if (wants_rupee(s.run)) s.horde->monitor_rupee();
   s.horde->load(in);
-  std::uint64_t metrics_bytes = 0, experience_bytes = 0, experience_records = 0;
-  run_fields(in, s.totals, metrics_bytes, experience_bytes, experience_records);
+  s.episode_log = std::make_unique<EpisodeLog>(s.horde->model());
+  FileOffsets files;
+  run_fields(in, s.totals, files, *s.episode_log);
   in.finish();
   if (s.totals.abs_delta_sum.size() != s.horde->model().demons().size()) in.fail("the run totals do not match the demons");
   s.checkpoint_step = static_cast<std::int64_t>(s.horde->steps());
-  s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), metrics_bytes);
+  s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), files.metrics);
+  s.episodes = std::make_unique<CsvLog>(s.record.path("episodes.csv"), files.episodes);
+  s.timing = std::make_unique<CsvLog>(s.record.path("timing.csv"), files.timing);
   if (s.run.record_trajectory)
     s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
-                                                      experience_bytes, experience_records);
+                                                      files.experience, files.experience_records);
   s.record.set_status("running", "resumed at step " + std::to_string(s.horde->steps()), s.horde->steps(),
                       s.checkpoint_step);
   if (!c.quiet) std::cerr << "resuming " << s.record.folder().string() << " at step " << s.horde->steps() << "\n";
@@ -265,16 +346,9 @@ int run_command(const CommandLine& c) {
   LoadedHorde loaded = load_horde(path, c.overrides, true);
   RunSettings run = loaded.config.ok() ? loaded.compiled.run : RunSettings{};
   if (!loaded.ok()) {
-    // Bad input: the report goes to stderr and, as the only file, into the run folder.
+    // Bad input: the report goes to stderr and no run folder is made, so a retry may use the same --out.
     std::cerr << loaded.config.diagnostics.report();
     hint_multirun(c.overrides);
-    try {
-      RunRecord record(c.out, config_name(path));
-      record.write_text("errors.txt", loaded.config.diagnostics.report());
-      std::cerr << "error report: " << record.path("errors.txt").string() << "\n";
-    } catch (const std::exception& e) {
-      std::cerr << "horde: error: " << e.what() << "\n";
-    }
     return 2;
   }
   if (c.threads) run.threads = *c.threads;
@@ -282,8 +356,8 @@ int run_command(const CommandLine& c) {
     return run_role_series(c, loaded, run, *soccer);
   require_checkpointable(run, *loaded.compiled.environment);
   const std::string yaml = print_yaml(loaded.config.spec);
-  Session s{RunRecord(c.out.empty() ? "" : c.out, config_name(path)), std::move(loaded), run, hash_name(yaml),
-            {}, {}, {}, {}, -1, false};
+  Session s{RunRecord(c.out, config_name(path), run.runs_folder), std::move(loaded), run, hash_name(yaml),
+            {}, {}, {}, {}, -1, false, {}, {}, {}};
   write_run_inputs(s.record, c, s.loaded, yaml, run);
 
   Environment& env = *s.loaded.compiled.environment;
@@ -294,6 +368,9 @@ int run_command(const CommandLine& c) {
     s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
                                                       env.num_actions());
   s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"));
+  s.episode_log = std::make_unique<EpisodeLog>(s.horde->model());
+  s.episodes = std::make_unique<CsvLog>(s.record.path("episodes.csv"), s.episode_log->header());
+  s.timing = std::make_unique<CsvLog>(s.record.path("timing.csv"), "step,wall_time\n");
   s.totals.abs_delta_sum.assign(s.horde->model().demons().size(), 0);
   return learn(s, c);
 }

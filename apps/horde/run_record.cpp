@@ -23,14 +23,14 @@ std::string utc_timestamp() {
 
 }  // namespace
 
-RunRecord::RunRecord(const std::string& out, const std::string& config_name) {
+RunRecord::RunRecord(const std::string& out, const std::string& config_name, const std::string& runs_folder) {
   std::error_code ec;
   if (!out.empty()) {
     folder_ = out;
     if (fs::exists(folder_) && !fs::is_empty(folder_, ec))
       throw std::runtime_error(out + ": the run folder exists and is not empty; refusing to overwrite it");
   } else {
-    const fs::path base = fs::path("runs") / config_name / utc_timestamp();
+    const fs::path base = fs::path(runs_folder) / config_name / utc_timestamp();
     folder_ = base;
     for (int k = 2; fs::exists(folder_); ++k) folder_ = base.string() + "-" + std::to_string(k);
   }

@@ -1,6 +1,6 @@
-// The folder a run writes (runs/<config-name>/<timestamp>/ unless --out): the resolved
-// config, the overrides, copies of every Lua file, meta.json, metrics.csv, summary.json and
-// status.json. A folder is never reused: an existing non-empty --out is refused, and a
+// The folder a run writes (<run.record.folder>/<config-name>/<timestamp>/ unless --out; the
+// folder defaults to runs): the resolved config, the overrides, copies of every Lua file,
+// meta.json, metrics.csv, timing.csv, episodes.csv, summary.json and status.json. A folder is never reused: an existing non-empty --out is refused, and a
 // timestamped folder that exists gets a -2, -3, ... suffix.
 #pragma once
 
@@ -15,10 +15,10 @@ namespace horde {
 class RunRecord {
  public:
   // Creates the folder; std::runtime_error with the path and the reason when it cannot.
-  // `out` empty: runs/<config_name>/<UTC timestamp> below the current directory.
-  RunRecord(const std::string& out, const std::string& config_name);
-  // Reopens an existing run folder for --resume: std::runtime_error when it is missing, its
-  // status is "done", or it holds no checkpoint (checkpoint_file()).
+  // `out` empty: <runs_folder>/<config_name>/<UTC timestamp> (relative: below the current directory).
+  RunRecord(const std::string& out, const std::string& config_name, const std::string& runs_folder = "runs");
+  // Reopens an existing run folder for --resume (status running, interrupted or failed):
+  // std::runtime_error when it is missing, its status is "done", or it holds no checkpoint.
   static RunRecord reopen(const std::string& folder);
   // An existing run folder whatever its status, to read (`horde evaluate`): std::runtime_error
   // when it is missing or holds no checkpoint.
@@ -31,7 +31,7 @@ class RunRecord {
 
   void write_text(const std::string& name, const std::string& text) const;  // whole file, atomically
   void copy_in(const std::string& source, const std::string& name) const;   // a copy of a file used
-  // status.json: {"status": running|done|failed, "reason": ..., "steps": n[, "checkpoint_step": c]};
+  // status.json: {"status": running|done|interrupted|failed, "reason": ..., "steps": n[, "checkpoint_step": c]};
   // atomically replaced. checkpoint_step: the step of the last checkpoint (-1: none, not written).
   void set_status(const std::string& status, const std::string& reason, std::uint64_t steps,
                   std::int64_t checkpoint_step = -1) const;

@@ -242,7 +242,7 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   try {
     for (std::uint64_t g = s.games.size(); g < static_cast<std::uint64_t>(c.games); ++g) {
       if (interrupted) {
-        status = "failed";
+        status = "interrupted";
         reason = "interrupted (SIGINT/SIGTERM) after game " + std::to_string(g);
         if (s.series && s.run.checkpoint_every > 0) {
           if (static_cast<std::int64_t>(g) != s.checkpoint_game) checkpoint();
@@ -299,9 +299,10 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
                 << format_tally(tally(s.baseline, n - bin, n)) << "\n";
   }
   if (s.series && s.series->horde(0).monitors_rupee()) print_learned(s);
-  if (status != "done") std::cerr << "horde: run failed: " << reason << "\n";
+  if (status != "done") std::cerr << "horde: run " << status << ": " << reason << "\n";
   std::cout << "results: " << s.record.folder().string() << "\n";
   if (s.run.plot && !s.games.empty()) plot_learning_curve(s);
+  if (status == "interrupted") return kInterruptedExit;
   return status == "done" ? 0 : 1;
 }
 
@@ -347,7 +348,7 @@ int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings
     return 2;
   }
   const std::string yaml = print_yaml(loaded.config.spec);
-  SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0])), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
+  SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0]), run.runs_folder), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
   write_run_inputs(s.record, c, loaded, yaml, run);
   s.record.write_text("sim.yaml", soccer::sim_params_yaml(env.config().sim));
   s.series = make_series(loaded, run, env);

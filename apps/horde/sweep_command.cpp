@@ -10,6 +10,7 @@
 #include "apps/horde/cell_pool.h"
 #include "apps/horde/commands.h"
 #include "apps/horde/comparison.h"
+#include "apps/horde/interrupt.h"
 #include "apps/horde/load_horde.h"
 #include "apps/horde/results_index.h"
 #include "apps/horde/sweep_file.h"
@@ -96,7 +97,7 @@ class SweepRun {
   void finished(const ManifestCell& m, const CellOutcome& outcome) {
     set_status(m, outcome.status);
     index_.record(cell_row(record_, m.cell, outcome.status));
-    if (outcome.status == "interrupted") return;
+    if (outcome.status == "interrupted" && interrupted) return;  // the sweep is stopping: it says so once
     std::string counter = "[";
     counter += std::to_string(++ended_) + "/" + std::to_string(todo_.size()) + "] ";
     const std::string what = m.cell.variant + ", seed " + std::to_string(m.cell.seed);

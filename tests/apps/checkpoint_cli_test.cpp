@@ -1,6 +1,6 @@
-// `horde run --resume` end to end: a run interrupted by SIGINT (or killed outright) after a
-// checkpoint, then resumed, ends with the same metrics.csv and summary.json (timings aside)
-// as the same run left alone; resuming a finished run, a folder without a checkpoint, or a
+// `horde run --resume` end to end: a run interrupted by SIGINT (status "interrupted", exit
+// 130) or killed outright after a checkpoint, then resumed, ends with the same metrics.csv,
+// episodes.csv and summary.json (timings aside) as the same run left alone; resuming a finished run, a folder without a checkpoint, or a
 // damaged checkpoint fails with a clear message and leaves the folder as it was.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -29,6 +29,9 @@ using horde::testing::read;
 using horde::testing::Result;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary | std::ios::trunc) << text; }
+
+// episodes.csv without its last column (the wall time).
+std::string untimed_episodes(const std::string& csv) { return std::regex_replace(csv, std::regex(",[^,\n]*\n"), "\n"); }
 
 // summary.json without its timing fields.
 std::string untimed(const std::string& summary) {
@@ -81,6 +84,8 @@ class Resume : public horde::testing::TempFolderTest {
   // Expects folder b to hold the same results as folder a.
   void expect_same_results(const std::string& a, const std::string& b) {
     EXPECT_EQ(read(at(a) / "metrics.csv"), read(at(b) / "metrics.csv"));
+    EXPECT_EQ(untimed_episodes(read(at(a) / "episodes.csv")), untimed_episodes(read(at(b) / "episodes.csv")));
+    EXPECT_EQ(untimed_episodes(read(at(a) / "timing.csv")), untimed_episodes(read(at(b) / "timing.csv")));  // the steps
     EXPECT_EQ(untimed(read(at(a) / "summary.json")), untimed(read(at(b) / "summary.json")));
     EXPECT_NE(read(at(b) / "status.json").find("\"status\": \"done\""), std::string::npos) << read(at(b) / "status.json");
   }
@@ -92,9 +97,9 @@ const std::vector<std::string> kCarArgs = {"run.checkpoint_every=4000", "run.log
 
 TEST_F(Resume, InterruptedRunResumesToTheSameResults) {
   run_through(config("mountain_car.yaml"), "run.checkpoint_every=4000 run.log.interval=500", "straight");
-  ASSERT_EQ(run_and_stop(config("mountain_car.yaml"), kCarArgs, at("stopped"), SIGINT), 1);
+  ASSERT_EQ(run_and_stop(config("mountain_car.yaml"), kCarArgs, at("stopped"), SIGINT), 130);
   const std::string status = read(at("stopped") / "status.json");
-  ASSERT_NE(status.find("\"status\": \"failed\""), std::string::npos)
+  ASSERT_NE(status.find("\"status\": \"interrupted\""), std::string::npos)
       << "the run ended before it could be interrupted (a very slow machine?): " << status;
   EXPECT_NE(status.find("resume with: horde run --resume " + at("stopped").string()), std::string::npos) << status;
   std::smatch m;  // the interrupt wrote its own checkpoint, at the step it stopped
@@ -131,6 +136,23 @@ TEST_F(Resume, KilledSoccerSeriesResumesToTheSameGames) {
   EXPECT_NE(r.out.find("series done: learner against marker"), std::string::npos) << r.out;
   for (const char* file : {"games.csv", "baseline.csv"}) EXPECT_EQ(read(at("straight") / file), read(at("killed") / file));
   expect_same_results("straight", "killed");
+}
+
+// SIGTERM stops a series like SIGINT: after the game being played, status "interrupted", exit
+// 130, and --resume takes the folder.
+TEST_F(Resume, TerminatedSoccerSeriesExits130AndResumes) {
+  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
+  const std::vector<std::string> args = {"environment.games=6", "run.checkpoint_every=2", "run.log.interval=1"};
+  ASSERT_EQ(run_and_stop(soccer, args, at("stopped"), SIGTERM), 130);
+  const std::string status = read(at("stopped") / "status.json");
+  ASSERT_NE(status.find("\"status\": \"interrupted\""), std::string::npos)
+      << "the series ended before it could be stopped (a very slow machine?): " << status;
+  EXPECT_TRUE(std::regex_search(status, std::regex("interrupted \\(SIGINT/SIGTERM\\) after game \\d+; resume with: horde "
+                                                   "run --resume ")))
+      << status;
+  const Result r = run_horde("run --resume " + at("stopped").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("series done: learner against marker"), std::string::npos) << r.out;
 }
 
 TEST_F(Resume, LuaConfigResumesFromTheRecordedFiles) {

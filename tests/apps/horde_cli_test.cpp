@@ -1,12 +1,14 @@
 // The `horde` program end to end: shipped configs run and learn, run folders hold their
-// records, bad input exits 2 with FILE:LINE:COL messages and writes only the error report,
-// a recorded run replays bit-identically, and results do not depend on --threads.
+// records (episodes.csv, timing.csv), bad input exits 2 with FILE:LINE:COL messages and makes
+// no run folder, diff exits as diff(1), --version and COMMAND --help, a recorded run replays
+// bit-identically, and results do not depend on --threads.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "tests/apps/cli_helpers.h"
@@ -40,7 +42,8 @@ TEST_F(HordeCli, RunWritesACompleteRecord) {
   const Result r = run_horde("run " + config("random_walk.yaml") + " --quiet --out " + at("run"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("results: " + at("run")), std::string::npos) << r.out;
-  for (const char* f : {"config.yaml", "overrides.txt", "meta.json", "metrics.csv", "summary.json", "status.json"})
+  for (const char* f : {"config.yaml", "overrides.txt", "meta.json", "metrics.csv", "timing.csv", "episodes.csv",
+                        "summary.json", "status.json"})
     EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
   EXPECT_NE(read(dir_ / "run/status.json").find("\"status\": \"done\""), std::string::npos);
   const std::string meta = read(dir_ / "run/meta.json");
@@ -49,6 +52,46 @@ TEST_F(HordeCli, RunWritesACompleteRecord) {
   const std::string metrics = read(dir_ / "run/metrics.csv");
   EXPECT_EQ(metrics.rfind("step,demon,metric,value\n", 0), 0u);
   EXPECT_NE(metrics.find("\n20000,v_target,prediction,"), std::string::npos);
+  // Wall time goes to timing.csv, one row per log interval (10000 steps), so metrics.csv stays comparable.
+  const std::string timing = read(dir_ / "run/timing.csv");
+  EXPECT_TRUE(std::regex_search(timing, std::regex("^step,wall_time\n10000,[0-9]+\\.[0-9]{3}\n20000,"))) << timing;
+  EXPECT_TRUE(std::regex_search(timing, std::regex("\n320000,[0-9]+\\.[0-9]{3}\n$"))) << timing;
+}
+
+TEST_F(HordeCli, RunFoldersGoBelowRunRecordFolder) {
+  const Result r = run_horde("run " + config("random_walk.yaml") + " run.steps=100 run.record.folder=" + at("mine") +
+                             " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_TRUE(fs::is_directory(dir_ / "mine/random_walk")) << r.out;
+  const auto run = fs::directory_iterator(dir_ / "mine/random_walk")->path();
+  EXPECT_NE(r.out.find("results: " + run.string()), std::string::npos) << r.out;
+  EXPECT_NE(read(run / "status.json").find("\"status\": \"done\""), std::string::npos);
+}
+
+TEST_F(HordeCli, EpisodesCsvHoldsEachEpisodeAndTheSummaryItsMeans) {
+  const Result r = run_horde("run " + config("mountain_car.yaml") + " run.episodes=20 --quiet --out " + at("run"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream lines(read(dir_ / "run/episodes.csv"));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "episode,end_step,length,return_drive,wall_time");  // one return per control demon
+  const std::regex row("(\\d+),(\\d+),(\\d+),(-?\\d+),(\\d+\\.\\d{3})");
+  long episode = 0, end = 0, last_lengths = 0;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(line, m, row)) << line;
+    EXPECT_EQ(std::stol(m[1]), ++episode);
+    EXPECT_EQ(std::stol(m[2]), end += std::stol(m[3]));  // episodes follow each other
+    EXPECT_EQ(std::stol(m[4]), -std::stol(m[3]));        // Mountain Car pays -1 per step
+    if (episode > 18) last_lengths += std::stol(m[3]);
+  }
+  EXPECT_EQ(episode, 20);
+  const std::string summary = read(dir_ / "run/summary.json");
+  EXPECT_EQ(number_after(summary, "steps"), end);
+  EXPECT_EQ(number_after(summary, "mean_return_last_tenth"), -last_lengths / 2.0) << summary;  // the last 2 of 20
+  EXPECT_EQ(number_after(summary, "mean_episode_steps_last_tenth"), last_lengths / 2.0) << summary;
+  EXPECT_NE(r.out.find("mean return of drive, last 2 episodes: " + std::to_string(-last_lengths / 2)), std::string::npos)
+      << r.out;
 }
 
 TEST_F(HordeCli, ExistingRunFolderIsNeverOverwritten) {
@@ -60,7 +103,7 @@ TEST_F(HordeCli, ExistingRunFolderIsNeverOverwritten) {
   EXPECT_EQ(read(dir_ / "taken/keep.txt"), "precious");
 }
 
-TEST_F(HordeCli, BadConfigExitsTwoAndWritesOnlyTheErrorReport) {
+TEST_F(HordeCli, BadConfigExitsTwoAndMakesNoRunFolder) {
   std::ofstream(at("bad.yaml")) << "environment: {type: random_walk}\n"
                                    "features: {t: {type: one_hot, signal: state, size: 9}}\n"
                                    "policies: {b: {type: uniform}}\n"
@@ -75,9 +118,21 @@ TEST_F(HordeCli, BadConfigExitsTwoAndWritesOnlyTheErrorReport) {
   EXPECT_NE(r.out.find(":7:"), std::string::npos) << r.out;                     // gamma and r
   EXPECT_NE(r.out.find("did you mean 'lambda'"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("did you mean 'reward'"), std::string::npos) << r.out;
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir_ / "run")) files.push_back(e.path().filename().string());
-  EXPECT_EQ(files, std::vector<std::string>{"errors.txt"});
+  EXPECT_FALSE(fs::exists(dir_ / "run")) << r.out;
+  // So a retry with the config fixed may use the same --out.
+  const Result retry = run_horde("run " + config("random_walk.yaml") + " run.steps=100 --quiet --out " + at("run"));
+  EXPECT_EQ(retry.status, 0) << retry.out;
+}
+
+TEST_F(HordeCli, DemonNamesThatWouldBreakCsvAreLocatedErrors) {
+  std::ofstream(at("comma.yaml")) << "include: [" << config("random_walk.yaml") << "]\n"
+                                  << "demons:\n  - name: 'v,target'\n";
+  const Result r = run_horde("check " + at("comma.yaml"));
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(at("comma.yaml") + ":3:11: error: demons[3].name: demon name 'v,target' must not contain a "
+                       "comma, a double quote or a line break (it would break the CSV records)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST_F(HordeCli, BadCommandLinesExitTwo) {
@@ -101,10 +156,49 @@ TEST_F(HordeCli, PrintConfigRoundTripsAndDiffShowsOverrides) {
   const Result provenance = run_horde("print-config " + config("mountain_car.yaml") + " run.seed=7 --provenance");
   EXPECT_NE(provenance.out.find("seed: 7  # override #1 `run.seed=7`"), std::string::npos) << provenance.out;
   const Result diff = run_horde("diff " + config("mountain_car.yaml") + " " + at("printed.yaml"));
+  EXPECT_EQ(diff.status, 0);
   EXPECT_EQ(diff.out, "no differences\n");
   std::ofstream(at("other.yaml")) << "include: [" << config("mountain_car.yaml") << "]\nrun: {seed: 2}\n";
   const Result changed = run_horde("diff " + config("mountain_car.yaml") + " " + at("other.yaml"));
+  EXPECT_EQ(changed.status, 1);  // as diff(1)
   EXPECT_NE(changed.out.find("~ run.seed: 1 -> 2"), std::string::npos) << changed.out;
+  const Result bad = run_horde("diff " + config("mountain_car.yaml") + " " + at("nowhere.yaml"));
+  EXPECT_EQ(bad.status, 2) << bad.out;
+}
+
+TEST_F(HordeCli, DiffReadsRunFolders) {
+  const std::string steps = " run.steps=10 --quiet --out ";
+  ASSERT_EQ(run_horde("run " + config("random_walk.yaml") + steps + at("a")).status, 0);
+  ASSERT_EQ(run_horde("run " + config("random_walk.yaml") + " run.seed=3" + steps + at("b")).status, 0);
+  const Result same = run_horde("diff " + at("a") + " " + config("random_walk.yaml") + " run.steps=10");
+  EXPECT_EQ(same.status, 0) << same.out;
+  EXPECT_EQ(same.out, "no differences\n");
+  const Result changed = run_horde("diff " + at("a") + " " + at("b"));
+  EXPECT_EQ(changed.status, 1) << changed.out;
+  EXPECT_NE(changed.out.find("~ run.seed: 1 -> 3"), std::string::npos) << changed.out;
+  fs::create_directories(dir_ / "empty");
+  const Result empty = run_horde("diff " + at("a") + " " + at("empty"));
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_EQ(empty.out, "horde: error: " + at("empty") + ": a folder without config.yaml is not a run folder\n");
+}
+
+TEST_F(HordeCli, VersionAndCommandHelp) {
+  const Result version = run_horde("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_TRUE(std::regex_match(version.out, std::regex("horde 0\\.1 \\(git ([0-9a-f]+|unknown)[^\n]*\\)\n"))) << version.out;
+  const Result diff = run_horde("diff --help");
+  EXPECT_EQ(diff.status, 0);
+  EXPECT_EQ(diff.out.rfind("usage:\n  diff A B [overrides]", 0), 0u) << diff.out;
+  EXPECT_EQ(diff.out.find("  run "), std::string::npos) << diff.out;  // that command's lines only
+  const Result run = run_horde("run --threads zero --help");  // --help wins over the rest of the line
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("  run --resume DIR"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("  sweep "), std::string::npos) << run.out;
+  EXPECT_EQ(run_horde("help list").out, "usage:\n  list [SECTION]                   registered learners, policies, "
+                                         "functions, feature maps, environments\n");
+  const Result all = run_horde("--help");
+  EXPECT_NE(all.out.find("  sweep SWEEP.yaml"), std::string::npos) << all.out;
+  EXPECT_NE(all.out.find("  run CONFIG"), std::string::npos) << all.out;
 }
 
 TEST_F(HordeCli, ListShowsEveryRegistry) {

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "apps/horde/cell_pool.h"
 #include "tests/apps/cli_helpers.h"
 
 namespace fs = std::filesystem;
@@ -292,6 +293,18 @@ TEST_F(SweepCli, AFailingCellIsReportedAndTheOthersKeepGoing) {
   const std::string md = read(sweep / "report.md");
   EXPECT_NE(md.find("| short_trace | demons.drive.answer.lambda=0.5 | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("note: short_trace, seed 1: failed (left out)"), std::string::npos) << md;
+}
+
+// A cell's exit status says how it ended: a run stopped by SIGINT/SIGTERM exits 130 and its
+// cell is interrupted (to run again on --resume), not failed.
+TEST(CellOutcome, ExitStatus130IsAnInterruptedCell) {
+  EXPECT_EQ(horde::outcome_of(W_EXITCODE(0, 0)).status, "done");
+  EXPECT_EQ(horde::outcome_of(W_EXITCODE(1, 0)).status, "failed");
+  EXPECT_EQ(horde::outcome_of(W_EXITCODE(2, 0)).status, "failed");
+  const horde::CellOutcome stopped = horde::outcome_of(W_EXITCODE(130, 0));
+  EXPECT_EQ(stopped.status, "interrupted");
+  EXPECT_EQ(stopped.exit_code, 130);
+  EXPECT_EQ(horde::outcome_of(SIGKILL).status, "killed");
 }
 
 TEST_F(SweepCli, HelpListsTheNewCommandsAndBadFlagsExitTwo) {

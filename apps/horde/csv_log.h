@@ -1,0 +1,27 @@
+// An append-only CSV file of a run (episodes.csv, timing.csv) that a resumed run reopens cut
+// back to a checkpoint's offset, so no row is duplicated or lost.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace horde {
+
+class CsvLog {
+ public:
+  // A new file that starts with `header` (one line, with its newline).
+  CsvLog(const std::filesystem::path& file, const std::string& header);
+  // The file of a resumed run, cut back to its first `bytes`; std::runtime_error when shorter.
+  CsvLog(const std::filesystem::path& file, std::uint64_t bytes);
+  void line(const std::string& text);  // one row, its newline added
+  void flush() { out_.flush(); }
+  std::uint64_t bytes();  // the file's size with every row so far written (flushes)
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream out_;
+};
+
+}  // namespace horde
