@@ -80,11 +80,18 @@ class Collector {
       const bool known = std::any_of(metrics_.begin(), metrics_.end(), [&](const SweepMetric& k) { return k.path == m.path; });
       if (!known) metrics_.push_back(m);
     }
+    // A name another sweep already brought is told apart by this sweep's folder name.
+    std::map<std::string, std::string> names;
     for (const RecordedVariant& v : record.variants) {
-      Variant& into = variant(v.name);
+      const bool taken = std::any_of(variants_.begin(), variants_.end(), [&](const Variant& k) { return k.name == v.name; });
+      names[v.name] = taken ? folder.filename().string() + "/" + v.name : v.name;
+      if (taken) notes_.push_back("variant " + v.name + " of " + folder.string() + " shown as " + names[v.name] +
+                                  " (another folder has a variant of that name)");
+      Variant& into = variant(names[v.name]);
       into.changes = v.overrides;
       into.recorded = true;
     }
+    auto shown = [&](const std::string& name) { return names.count(name) ? names[name] : name; };
     // The run folder says whether a cell is done; why not is best told by the sweep's own
     // record (a cell killed before its run folder existed), when the sweep ran it.
     const std::vector<std::string> recorded = read_cell_statuses(folder);
@@ -94,10 +101,10 @@ class Collector {
       const std::string why = cell.index < recorded.size() ? recorded[cell.index] : "";
       if (status != "done" && (why == "failed" || why == "killed" || why == "interrupted")) status = why;
       if (status != "done") {
-        notes_.push_back(cell.variant + ", seed " + std::to_string(cell.seed) + ": " + status + " (left out)");
+        notes_.push_back(shown(cell.variant) + ", seed " + std::to_string(cell.seed) + ": " + status + " (left out)");
         continue;
       }
-      add_done(cell.variant, cell.seed, run);
+      add_done(shown(cell.variant), cell.seed, run);
     }
   }
 

@@ -100,7 +100,7 @@ std::string series_script(const PlotRequest& r, const fs::path& dir) {
     ++k;
   }
   std::ostringstream s;
-  s << "set terminal pngcairo size 1000,800 font ',10'\nset output " << quoted(r.out.string()) << "\n"
+  s << "set terminal pngcairo size 1000,800 font ',10' noenhanced\nset output " << quoted(r.out.string()) << "\n"
     << "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 'game'\n"
     << "set ylabel 'goal difference per game (mean of " << r.bin_games << ")'\nset xzeroaxis lt -1\n"
     << "plot " << gd.str() << "\nset ylabel 'win rate'\nset yrange [0:1]\nplot " << wr.str() << "\nunset multiplot\n";
@@ -133,7 +133,7 @@ std::string metrics_script(const PlotRequest& r, const fs::path& dir) {
     ++k;
   }
   std::ostringstream s;
-  s << "set terminal pngcairo size 1000,600 font ',10'\nset output " << quoted(r.out.string()) << "\n"
+  s << "set terminal pngcairo size 1000,600 font ',10' noenhanced\nset output " << quoted(r.out.string()) << "\n"
     << "set grid\nset key outside right top\nset xlabel 'step'\nset ylabel " << quoted(r.metric) << "\nplot "
     << lines.str() << "\n";
   return s.str();

@@ -141,7 +141,9 @@ int sweep_command(const CommandLine& c) {
   const fs::path folder = create_sweep_folder(c.out, plan->name);
   write_sweep(folder, *plan, cells, quoted_command(c.args));
   if (!c.emit.empty()) {
-    fs::copy_file(folder / "cells.jsonl", c.emit, fs::copy_options::overwrite_existing);
+    std::error_code same_error;
+    if (!fs::equivalent(folder / "cells.jsonl", c.emit, same_error))  // --emit may name the folder's own list
+      fs::copy_file(folder / "cells.jsonl", c.emit, fs::copy_options::overwrite_existing);
     std::cout << cells.size() << " cells written to " << c.emit << " (sweep folder " << folder.string()
               << ")\nrun each with: horde run-cell " << c.emit << " --index I   (I = 0.." << cells.size() - 1
               << "), then: horde report " << folder.string() << "\n";

@@ -7,9 +7,9 @@
 include: [greedy_gq_3v3.yaml, base/predictions.lua]
 # One departure from the paper's role demon: values start at -5 = -1/(1-γ) (the return of
 # the cycle penalty alone) instead of zero. Zero weights are optimistic here (every return is
-# negative), so the greedy policy keeps trying the least-tried role; with this start the
-# learned roles reach the hand-tuned level within the 200 games (greedy_gq_3v3.yaml, from
-# zero: about half a goal per game below it). docs/PERFORMANCE.md has both series.
+# negative), so the greedy policy keeps trying the least-tried role. With seed 1 this start
+# ends the 200 games level with hand-tuned (-0.45 against -0.43 goals per game; from zero
+# -0.91); over 5 seeds of 100 games the gain is within the noise (docs/ABLATIONS.md).
 demons:
   - name: roles
     learner: {initial_value: -5}

@@ -271,6 +271,24 @@ TEST_F(SweepCli, EmittedManifestRunsCellByCellIntoOneReport) {
   ASSERT_EQ(report.status, 0) << report.out;
   EXPECT_NE(report.out.find("| short_trace | demons.drive.answer.lambda=0.5 | 2 |"), std::string::npos) << report.out;
   EXPECT_EQ(read(sweep / "report.md").substr(0, 20), report.out.substr(0, 20));
+  // --emit may name the sweep folder's own cell list.
+  const fs::path own = dir_ / "own";
+  const Result inside = run_horde("sweep " + sweep_file(2) + " --out " + own.string() + " --emit " + (own / "cells.jsonl").string());
+  ASSERT_EQ(inside.status, 0) << inside.out;
+  const std::string listed = read(own / "cells.jsonl");
+  EXPECT_EQ(std::count(listed.begin(), listed.end(), '\n'), 4) << listed;
+}
+
+// Two sweeps with variants of the same names: the report keeps them apart (the later ones
+// under their folder's name) and says so, instead of pooling their seeds.
+TEST_F(SweepCli, SameVariantNamesFromTwoSweepsStayApart) {
+  ASSERT_EQ(run_horde("sweep " + sweep_file(2) + " --jobs 2 --out " + at("first")).status, 0);
+  ASSERT_EQ(run_horde("sweep " + sweep_file(3) + " --jobs 2 --out " + at("second")).status, 0);
+  const Result r = run_horde("report " + at("first") + " " + at("second") + " --out " + at("both"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("| second/short_trace |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| second/base |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("variant base of " + at("second") + " shown as second/base"), std::string::npos) << r.out;
 }
 
 TEST_F(SweepCli, AFailingCellIsReportedAndTheOthersKeepGoing) {
