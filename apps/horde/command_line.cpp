@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "apps/horde/whole_number.h"
+
 namespace horde {
 namespace {
 
@@ -15,15 +17,9 @@ bool is_override(const std::string& arg) {
 }
 
 std::size_t parse_count(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long long value = -1;
-  try {
-    value = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 1) throw UsageError(flag + ": expected an integer >= 1, got '" + text + "'");
-  return static_cast<std::size_t>(value);
+  const std::optional<long long> value = whole_number(text);
+  if (!value || *value < 1) throw UsageError(flag + ": expected an integer >= 1, got '" + text + "'");
+  return static_cast<std::size_t>(*value);
 }
 
 std::size_t parse_index(const std::string& flag, const std::string& text) {

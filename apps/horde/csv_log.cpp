@@ -10,7 +10,7 @@ CsvLog::CsvLog(const fs::path& file, const std::string& header) : file_(file), o
   out_ << header;
 }
 
-CsvLog::CsvLog(const fs::path& file, std::uint64_t bytes) : file_(file) {
+void cut_back(const fs::path& file, std::uint64_t bytes) {
   std::error_code ec;
   const std::uint64_t size = fs::file_size(file, ec);
   if (ec || size < bytes)
@@ -19,6 +19,10 @@ CsvLog::CsvLog(const fs::path& file, std::uint64_t bytes) : file_(file) {
                              std::to_string(bytes));
   fs::resize_file(file, bytes, ec);
   if (ec) throw std::runtime_error(file.string() + ": cannot cut back to byte " + std::to_string(bytes));
+}
+
+CsvLog::CsvLog(const fs::path& file, std::uint64_t bytes) : file_(file) {
+  cut_back(file, bytes);
   out_.open(file, std::ios::app);
   if (!out_) throw std::runtime_error(file.string() + ": cannot write");
 }

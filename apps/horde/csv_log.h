@@ -9,6 +9,10 @@
 
 namespace horde {
 
+// Cuts `file` back to its first `bytes` (a checkpoint's offset) for a resumed run;
+// std::runtime_error naming the file when it is missing or shorter.
+void cut_back(const std::filesystem::path& file, std::uint64_t bytes);
+
 class CsvLog {
  public:
   // A new file that starts with `header` (one line, with its newline).

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/csv_log.h"
 #include "apps/horde/json_writer.h"
 
 namespace horde {
@@ -104,14 +105,7 @@ MetricsWriter::MetricsWriter(const fs::path& file, bool append)
 }
 
 MetricsWriter::MetricsWriter(const fs::path& file, std::uint64_t bytes) : file_(file) {
-  std::error_code ec;
-  const std::uint64_t size = fs::file_size(file, ec);
-  if (ec || size < bytes)
-    throw std::runtime_error(file.string() + ": cannot resume the metrics: the file " +
-                             (ec ? "is missing" : "has " + std::to_string(size) + " bytes") + ", the checkpoint expects " +
-                             std::to_string(bytes));
-  fs::resize_file(file, bytes, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot cut the metrics back to byte " + std::to_string(bytes));
+  cut_back(file, bytes);
   out_.open(file, std::ios::app);
   if (!out_) throw std::runtime_error(file.string() + ": cannot write metrics");
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/horde/csv_log.h"
 #include "apps/horde/json_writer.h"
 #include "soccer/role_series.h"
 
@@ -21,7 +22,7 @@ extern const char* const kGamesHeader;
 class CsvFile {
  public:
   CsvFile(const std::filesystem::path& file, const char* header, std::int64_t keep_bytes = -1) : file_(file) {
-    if (keep_bytes >= 0) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(keep_bytes));
+    if (keep_bytes >= 0) cut_back(file, static_cast<std::uint64_t>(keep_bytes));
     out_.open(file, keep_bytes >= 0 ? std::ios::app : std::ios::trunc);
     if (!out_) throw std::runtime_error(file.string() + ": cannot write");
     if (keep_bytes < 0) out_ << header;

@@ -5,6 +5,7 @@
 
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
+#include "apps/horde/whole_number.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/yaml_loader.h"
 
@@ -184,17 +185,11 @@ class SweepReader {
 
   // One seed: an integer >= 0.
   void add_seed(const Spec& item, const std::string& text, const KeyPath& path) {
-    std::size_t used = 0;
-    long long seed = -1;
-    try {
-      seed = std::stoll(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size() || seed < 0)
+    const std::optional<long long> seed = whole_number(text);
+    if (!seed || *seed < 0)
       diagnostics_.error(item.location(), path, "expected an integer seed >= 0, got " + item.describe());
     else
-      plan_.seeds.push_back(static_cast<std::uint64_t>(seed));
+      plan_.seeds.push_back(static_cast<std::uint64_t>(*seed));
   }
 
   // metrics: summary.json path -> lower or higher.

@@ -5,6 +5,7 @@
 
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
+#include "apps/horde/whole_number.h"
 
 namespace horde {
 
@@ -43,18 +44,12 @@ bool is_seed_key(const std::string& key) { return key.substr(key.find_first_not_
 void add_seeds(const std::vector<std::string>& values, const SourceLocation& where, SweepPlan& plan,
                Diagnostics& diagnostics) {
   for (const std::string& v : values) {
-    std::size_t used = 0;
-    long long seed = -1;
-    try {
-      seed = std::stoll(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v.size() || seed < 0 || v.empty()) {
+    const std::optional<long long> seed = whole_number(v);
+    if (!seed || *seed < 0) {
       diagnostics.error(where, KeyPath().key("run").key("seed"), "expected an integer seed >= 0, got '" + v + "'");
       continue;
     }
-    plan.seeds.push_back(static_cast<std::uint64_t>(seed));
+    plan.seeds.push_back(static_cast<std::uint64_t>(*seed));
   }
 }
 
