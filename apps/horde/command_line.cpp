@@ -73,7 +73,7 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "  run-cell MANIFEST --index I      run cell I of a manifest into its sweep folder (Slurm arrays, GNU parallel)\n"},
     {"report",
      "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
-     "                         writes report.md and report.csv\n"},
+     "                         writes report.md, report.csv and curves.png (each variant, mean and 95 % band)\n"},
     {"evaluate",
      "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
      "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"

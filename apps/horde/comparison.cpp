@@ -25,6 +25,7 @@ struct Run {
   std::string variant;
   std::uint64_t seed = 0;
   json summary;
+  fs::path folder;
 };
 
 // A variant as read: its changes when a sweep recorded them, else its first run folder.
@@ -60,6 +61,12 @@ class Collector {
     Comparison out;
     out.notes = notes_;
     for (const SweepMetric& metric : metrics_) add_metric_rows(metric, out);
+    for (const Variant& v : variants_) {
+      VariantRuns r{v.name, {}};
+      for (const Run& run : runs_)
+        if (run.variant == v.name) r.folders.push_back(run.folder);
+      if (!r.folders.empty()) out.runs.insert(v.name == baseline_ ? out.runs.begin() : out.runs.end(), std::move(r));
+    }
     return out;
   }
 
@@ -129,7 +136,7 @@ class Collector {
   void add_done(const std::string& name, std::uint64_t seed, const fs::path& folder) {
     Variant& v = variant(name);
     if (v.folder.empty()) v.folder = folder;
-    runs_.push_back({name, seed, read_summary(folder)});
+    runs_.push_back({name, seed, read_summary(folder), folder});
   }
 
   // Changes of the variants no sweep recorded: the diff of their config from the baseline's.

@@ -27,10 +27,17 @@ struct ComparisonRow {
   std::optional<PairedTest> test;    // against the baseline, on the common seeds (none for the baseline)
 };
 
+// The finished runs of one variant (for its learning curve).
+struct VariantRuns {
+  std::string variant;                         // the variant's name
+  std::vector<std::filesystem::path> folders;  // its done run folders, one per seed
+};
+
 // The whole table.
 struct Comparison {
   std::vector<ComparisonRow> rows;  // metric by metric, baseline first
   std::vector<std::string> notes;   // runs left out (not done, metric missing)
+  std::vector<VariantRuns> runs;    // per variant, the baseline first
 };
 
 // Reads the folders and builds the table; std::runtime_error when an input is neither a

@@ -1,9 +1,7 @@
 // horde plot RUN_DIR... [--out FILE.png] [--metric NAME]: learning curves of run folders as a
 // PNG (apps/horde/plots.h): a soccer series' goal difference and win rate per bin of games
 // beside its baseline, or one metric of metrics.csv per demon; several folders overlaid.
-#include <fstream>
 #include <iostream>
-#include <regex>
 
 #include "apps/horde/commands.h"
 #include "apps/horde/plots.h"
@@ -17,10 +15,7 @@ int plot_command(const CommandLine& c) {
           : r.runs.size() == 1 ? r.runs.front() / "learning_curve.png"
                                : std::filesystem::path("learning_curves.png");
   if (!c.metric.empty()) r.metric = c.metric;
-  std::ifstream summary(r.runs.front() / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
-  std::smatch m;
-  if (std::regex_search(text, m, std::regex("\"bin_games\": (\\d+)"))) r.bin_games = std::stoul(m[1].str());
+  r.bin_games = bin_games_of(r.runs.front());
   plot_runs(r);
   std::cout << "plot: " << r.out.string() << "\n";
   return 0;

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/statistics.h"
+
 namespace horde {
 namespace fs = std::filesystem;
 namespace {
@@ -139,30 +141,114 @@ std::string metrics_script(const PlotRequest& r, const fs::path& dir) {
   return s.str();
 }
 
+// The episode lengths of an episodes.csv (its third column), in episode order.
+std::vector<double> episode_lengths(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read (is this a run folder of an episodic run?)");
+  std::vector<double> out;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() < 3) throw std::runtime_error(file.string() + ": a row without a length column: " + line);
+    out.push_back(std::stod(f[2]));
+  }
+  return out;
+}
+
+// One run's curve: goal difference per bin (series) or episode length per episode.
+std::vector<double> curve_of(const fs::path& run, std::size_t bin) {
+  if (!fs::exists(run / "games.csv")) return episode_lengths(run / "episodes.csv");
+  const std::vector<int> d = goal_differences(run / "games.csv");
+  std::vector<double> bins;
+  for (std::size_t b = 0; b < d.size(); b += bin) {
+    double sum = 0;
+    const std::size_t e = std::min(d.size(), b + bin);
+    for (std::size_t k = b; k < e; ++k) sum += d[k];
+    bins.push_back(sum / static_cast<double>(e - b));
+  }
+  return bins;
+}
+
+// Per point: x, the mean over the runs that reach it, and its 95 % CI (t quantile).
+void write_band(const std::vector<std::vector<double>>& curves, double x_step, double x0, const fs::path& data) {
+  std::ofstream out(data);
+  std::size_t longest = 0;
+  for (const auto& c : curves) longest = std::max(longest, c.size());
+  for (std::size_t k = 0; k < longest; ++k) {
+    std::vector<double> at;
+    for (const auto& c : curves)
+      if (k < c.size()) at.push_back(c[k]);
+    const SampleSummary s = summarize(at);
+    const double low = at.size() > 1 ? s.ci_low : s.mean, high = at.size() > 1 ? s.ci_high : s.mean;
+    out << x0 + x_step * static_cast<double>(k) << ' ' << s.mean << ' ' << low << ' ' << high << '\n';
+  }
+}
+
+// Runs gnuplot on `script` (in dir); std::runtime_error with its message on failure.
+void run_gnuplot(const std::string& script, const fs::path& dir, const fs::path& out) {
+  const fs::path file = dir / "plot.gp";
+  std::ofstream(file) << script;
+  const std::string command = "gnuplot " + file.string() + " 2>" + (dir / "gnuplot.err").string();
+  const int status = std::system(command.c_str());
+  if (status == 0) return;
+  std::ifstream err(dir / "gnuplot.err");
+  const std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw std::runtime_error("plot: gnuplot is not installed (apt-get install gnuplot-nox, or run scripts/setup.sh)");
+  throw std::runtime_error("plot: gnuplot failed writing " + out.string() + ": " + why);
+}
+
+// A scratch folder for data files and the script, removed when it goes.
+struct ScratchFolder {
+  fs::path dir = fs::temp_directory_path() / ("horde_plot_" + std::to_string(getpid()));
+  ScratchFolder() { fs::create_directories(dir); }
+  ~ScratchFolder() { fs::remove_all(dir); }
+};
+
 }  // namespace
+
+void plot_groups(const std::vector<CurveGroup>& groups, const fs::path& out, std::size_t bin_games) {
+  if (groups.empty() || groups.front().runs.empty()) throw std::runtime_error("plot: no finished run to draw");
+  const ScratchFolder scratch;
+  const bool series = fs::exists(groups.front().runs.front() / "games.csv");
+  std::ostringstream lines;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::vector<std::vector<double>> curves;
+    for (const fs::path& run : groups[g].runs) curves.push_back(curve_of(run, bin_games));
+    const fs::path data = numbered_file(scratch.dir, "band", g, 0);
+    const double step = series ? static_cast<double>(bin_games) : 1.0;
+    write_band(curves, step, series ? step / 2 : 1.0, data);
+    const std::string name = groups[g].name + " (" + std::to_string(curves.size()) + " runs)";
+    lines << (g ? ", " : "") << quoted(data.string()) << " using 1:3:4 with filledcurves fs transparent solid 0.2 lc "
+          << g + 1 << " notitle, " << quoted(data.string()) << " using 1:2 with lines lw 2 lc " << g + 1 << " title "
+          << quoted(name);
+  }
+  std::ostringstream script;
+  script << "set terminal pngcairo size 1000,600 font ',10' noenhanced\nset output " << quoted(out.string()) << "\n"
+         << "set grid\nset key outside right top\n"
+         << (series ? "set xlabel 'game'\nset ylabel 'goal difference per game (mean of " + std::to_string(bin_games) +
+                          "), mean and 95 % band over runs'\n"
+                    : std::string("set xlabel 'episode'\nset ylabel 'episode length, mean and 95 % band over runs'\n"))
+         << "plot " << lines.str() << "\n";
+  run_gnuplot(script.str(), scratch.dir, out);
+}
+
+std::size_t bin_games_of(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "\"bin_games\": ";
+  const auto at = text.find(key);
+  return at == std::string::npos ? 20 : std::stoul(text.substr(at + key.size()));
+}
 
 void plot_runs(const PlotRequest& r) {
   if (r.runs.empty()) throw std::runtime_error("plot: no run folder given");
   for (const fs::path& run : r.runs)
     if (!fs::is_directory(run)) throw std::runtime_error(run.string() + ": no such run folder");
   const bool series = fs::exists(r.runs.front() / "games.csv");
-  const fs::path dir = fs::temp_directory_path() / ("horde_plot_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() { fs::remove_all(dir); }
-  } cleanup{dir};
-  const fs::path script = dir / "plot.gp";
-  std::ofstream(script) << (series ? series_script(r, dir) : metrics_script(r, dir));
-  const std::string command = "gnuplot " + script.string() + " 2>" + (dir / "gnuplot.err").string();
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::ifstream err(dir / "gnuplot.err");
-    const std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      throw std::runtime_error("plot: gnuplot is not installed (apt-get install gnuplot-nox, or run scripts/setup.sh)");
-    throw std::runtime_error("plot: gnuplot failed writing " + r.out.string() + ": " + why);
-  }
+  const ScratchFolder scratch;
+  run_gnuplot(series ? series_script(r, scratch.dir) : metrics_script(r, scratch.dir), scratch.dir, r.out);
 }
 
 }  // namespace horde

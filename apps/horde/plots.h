@@ -22,4 +22,16 @@ struct PlotRequest {
 // or gnuplot fails (or is missing: the message says how to install it).
 void plot_runs(const PlotRequest& request);
 
+// One curve per group of runs (a sweep's variant over its seeds): the mean and its 95 %
+// confidence band, per bin of games for soccer series (goal difference), per episode
+// otherwise (episode length, from episodes.csv). Errors as plot_runs.
+struct CurveGroup {
+  std::string name;                            // the legend
+  std::vector<std::filesystem::path> runs;     // its run folders
+};
+void plot_groups(const std::vector<CurveGroup>& groups, const std::filesystem::path& out, std::size_t bin_games);
+
+// The games per bin a series folder's summary.json names (20 when it names none).
+std::size_t bin_games_of(const std::filesystem::path& run);
+
 }  // namespace horde

@@ -271,6 +271,9 @@ TEST_F(SweepCli, EmittedManifestRunsCellByCellIntoOneReport) {
   ASSERT_EQ(report.status, 0) << report.out;
   EXPECT_NE(report.out.find("| short_trace | demons.drive.answer.lambda=0.5 | 2 |"), std::string::npos) << report.out;
   EXPECT_EQ(read(sweep / "report.md").substr(0, 20), report.out.substr(0, 20));
+  // Each variant's learning curve over its seeds (episode length, mean and band), as PNG.
+  EXPECT_NE(report.out.find("curves: " + (sweep / "curves.png").string()), std::string::npos) << report.out;
+  EXPECT_EQ(read(sweep / "curves.png").substr(0, 4), "\x89PNG");
   // --emit may name the sweep folder's own cell list.
   const fs::path own = dir_ / "own";
   const Result inside = run_horde("sweep " + sweep_file(2) + " --out " + own.string() + " --emit " + (own / "cells.jsonl").string());
