@@ -14,16 +14,25 @@ local cumulants = {
 local order = {"ball_dx", "goal_for", "goal_against", "striker", "crowded"}
 local gammas = {0.5, 0.7, 0.8, 0.9, 0.95}
 
+-- What the 300 demons share is in templates (overridable as a family, e.g. in
+-- configs/ablations/soccer_predictions.yaml): `predictions` holds the learner and the answer,
+-- `predictions_ROLE` adds the target policy of role ROLE.
+local templates = {
+  predictions = {
+    learner = {type = "gtd", alpha = 0.002, alpha_w = 0.00002, per_feature = true, trace_cap = 2000},
+    answer = {behaviour = "behaviour", features = "predictions", lambda = 0.8},
+  },
+}
 local policies, demons = {}, {}
 for k, role in ipairs(roles) do
   policies["role_" .. role] = {type = "constant_action", action = k - 1}
+  templates["predictions_" .. role] = {use = "predictions", question = {target = "role_" .. role}}
   for _, c in ipairs(order) do
     for _, gamma in ipairs(gammas) do
       demons[#demons + 1] = horde.demon {
         name = c .. "@" .. gamma .. "|" .. role,
-        learner = {type = "gtd", alpha = 0.002, alpha_w = 0.00002, per_feature = true, trace_cap = 2000},
-        question = {target = "role_" .. role, gamma = gamma, r = cumulants[c]},
-        answer = {behaviour = "behaviour", features = "predictions", lambda = 0.8},
+        use = "predictions_" .. role,
+        question = {gamma = gamma, r = cumulants[c]},
       }
     end
   end
@@ -36,6 +45,7 @@ return {
                    signals = {"hb", "bo", "hbo", "a1b", "a1bx", "a2b", "a2bx", "c1b", "c1bx"}},
   },
   policies = policies,
+  templates = templates,
   demons = demons,
   run = {log = {metrics = {"prediction", "td_error", "rupee"}}},
 }
