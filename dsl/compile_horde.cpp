@@ -175,11 +175,18 @@ class Compiler {
   // slots (same canonical text, or the same Lua identity) share one signal.
   std::string slot_signal(const Spec& slot, const KeyPath& path, const SignalFunctionTable& table,
                           const std::string& preferred_name = "") {
-    if (slot.is_string()) return slot.as_string();
+    if (slot.is_string()) return canonical(signal_alias_, slot.as_string());
     // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
     std::string key = slot.is_number() ? "#" : slot.is_function() ? "lua:" : "fn:";
     key.append(slot.is_function() ? slot.as_function()->identity : print_flow(slot));
-    if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    if (auto it = shared_.find(key); it != shared_.end()) {
+      // A declared signal equal to an earlier one is a second name of the same signal.
+      if (!preferred_name.empty() && preferred_name != it->second && !index_.count(preferred_name)) {
+        signal_alias_[preferred_name] = it->second;
+        if (auto slot_index = index_.find(it->second); slot_index != index_.end()) index_[preferred_name] = slot_index->second;
+      }
+      return it->second;
+    }
     std::string name = preferred_name.empty() ? (slot.is_number() ? key : path.str()) : preferred_name;
     if (index_.count(name)) name = key;  // e.g. two demons' slots happen to share a path
     shared_[key] = name;
@@ -214,7 +221,10 @@ class Compiler {
 
   std::string add_feature(const std::string& name, const Spec& spec, const KeyPath& path) {
     const std::string key = print_flow(spec);
-    if (auto it = shared_features_.find(key); it != shared_features_.end()) return it->second;
+    if (auto it = shared_features_.find(key); it != shared_features_.end()) {
+      if (name != it->second) feature_alias_[name] = it->second;  // a second name of the same map
+      return it->second;
+    }
     const std::string type = type_of(spec);
     const auto* entry = feature_map_types().find(type);
     if (!entry) {
@@ -274,7 +284,10 @@ class Compiler {
 
   std::string add_policy(const std::string& name, const Spec& spec, const KeyPath& path) {
     const std::string key = spec.is_function() ? "lua:" + spec.as_function()->identity : print_flow(spec);
-    if (auto it = shared_policies_.find(key); it != shared_policies_.end()) return it->second;
+    if (auto it = shared_policies_.find(key); it != shared_policies_.end()) {
+      if (name != it->second) policy_alias_[name] = it->second;  // a second name of the same policy
+      return it->second;
+    }
     shared_policies_[key] = name;
     if (spec.is_function()) {
       PolicyDecl d;
@@ -304,12 +317,12 @@ class Compiler {
 
   // A policy slot: a declared name, or an inline policy (named by its path).
   std::string policy_ref(const Spec& slot, const KeyPath& path) {
-    if (slot.is_string()) return slot.as_string();
+    if (slot.is_string()) return canonical(policy_alias_, slot.as_string());
     return add_policy(path.str(), slot, path);
   }
 
   std::string feature_ref(const Spec& slot, const KeyPath& path) {
-    if (slot.is_string()) return slot.as_string();
+    if (slot.is_string()) return canonical(feature_alias_, slot.as_string());
     return add_feature(path.str(), slot, path);
   }
 
@@ -417,6 +430,13 @@ class Compiler {
   std::map<std::string, Index> index_;
   std::size_t first_derived_ = 0;
   std::map<std::string, std::string> shared_, shared_features_, shared_policies_;
+  // Second names of signals, feature maps and policies declared equal to earlier ones: each
+  // name works, and they share the one computation (alias -> the first name).
+  std::map<std::string, std::string> signal_alias_, feature_alias_, policy_alias_;
+  static const std::string& canonical(const std::map<std::string, std::string>& aliases, const std::string& name) {
+    const auto it = aliases.find(name);
+    return it == aliases.end() ? name : it->second;
+  }
   std::vector<std::pair<std::size_t, std::shared_ptr<const LuaFunction>>> lua_signals_, lua_policies_;
 };
 
