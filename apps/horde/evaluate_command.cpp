@@ -3,7 +3,6 @@
 // the same seeds. Writes games.csv, baseline.csv and summary.json (each side's tally and the
 // paired goal-difference advantage with its 95 % confidence interval) into RUN_DIR/evaluation
 // (or --out), and prints them.
-#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "apps/horde/json_writer.h"
 #include "apps/horde/recorded_config.h"
 #include "apps/horde/series_records.h"
+#include "apps/horde/statistics.h"
 #include "core/horde/state_archive.h"
 #include "core/rng.h"
 #include "soccer/role_series.h"
@@ -21,33 +21,12 @@ namespace {
 constexpr std::size_t kDefaultGames = 100;
 constexpr std::size_t kHeldOutFirstGame = 1000000;  // far beyond any training series
 
-// The two-sided 95 % quantile of Student's t with `df` degrees of freedom (Cornish-Fisher
-// expansion around the normal's 1.96; within 0.5 % of the table from df = 3 on).
-double t95(double df) {
-  const double z = 1.959963985;
-  const double z3 = z * z * z, z5 = z3 * z * z;
-  return z + (z3 + z) / (4 * df) + (5 * z5 + 16 * z3 + 3 * z) / (96 * df * df);
-}
-
-// Mean of ours − theirs per game with the half-width of its 95 % CI.
-struct Advantage {
-  double mean = 0, half_width = 0;
-  std::size_t n = 0;
-};
-
-Advantage paired_advantage(const std::vector<soccer::GameRecord>& ours, const std::vector<soccer::GameRecord>& theirs) {
-  Advantage a;
-  a.n = ours.size();
-  if (a.n == 0) return a;
+// Per game, our goal difference minus the baseline's on the same seed.
+std::vector<double> paired_differences(const std::vector<soccer::GameRecord>& ours,
+                                       const std::vector<soccer::GameRecord>& theirs) {
   std::vector<double> d;
-  for (std::size_t k = 0; k < a.n; ++k) d.push_back(ours[k].difference() - theirs[k].difference());
-  for (double x : d) a.mean += x / static_cast<double>(a.n);
-  if (a.n < 2) return a;
-  double ss = 0;
-  for (double x : d) ss += (x - a.mean) * (x - a.mean);
-  const double sd = std::sqrt(ss / static_cast<double>(a.n - 1));
-  a.half_width = t95(static_cast<double>(a.n - 1)) * sd / std::sqrt(static_cast<double>(a.n));
-  return a;
+  for (std::size_t k = 0; k < ours.size(); ++k) d.push_back(ours[k].difference() - theirs[k].difference());
+  return d;
 }
 
 const soccer::SoccerRolesEnvironment& soccer_series(const LoadedHorde& loaded, const std::string& folder) {
@@ -85,7 +64,7 @@ int evaluate_command(const CommandLine& c) {
   }
   ours_csv.bytes();
   theirs_csv.bytes();
-  const Advantage adv = paired_advantage(ours, theirs);
+  const SampleSummary adv = summarize(paired_differences(ours, theirs));  // mean and 95 % CI (Student's t)
   std::ostringstream text;
   JsonWriter json(text);
   json.begin_object()
@@ -100,17 +79,17 @@ int evaluate_command(const CommandLine& c) {
   json.key("advantage")
       .begin_object()
       .field("mean_goal_difference", adv.mean)
-      .field("ci95_low", adv.mean - adv.half_width)
-      .field("ci95_high", adv.mean + adv.half_width)
+      .field("ci95_low", adv.ci_low)
+      .field("ci95_high", adv.ci_high)
       .end_object()
       .end_object();
   out.write_text("summary.json", text.str());
   std::cout << "evaluation of " << folder << " (frozen, no exploration), games " << first << ".." << first + games - 1
-            << ":\n  learned:     " << format_tally(tally(ours, 0, ours.size())) << "\n  " << baseline_team
-            << ": " << format_tally(tally(theirs, 0, theirs.size())) << "\n";
+            << ":\n  learned:     " << soccer::format_series(tally(ours, 0, ours.size())) << "\n  " << baseline_team
+            << ": " << soccer::format_series(tally(theirs, 0, theirs.size())) << "\n";
   char line[160];
   std::snprintf(line, sizeof line, "  advantage per game: %+.2f goals, 95 %% CI [%+.2f, %+.2f]\n", adv.mean,
-                adv.mean - adv.half_width, adv.mean + adv.half_width);
+                adv.ci_low, adv.ci_high);
   std::cout << line << "results: " << out.folder().string() << "\n";
   return 0;
 }

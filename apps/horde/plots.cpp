@@ -38,23 +38,29 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return f;
 }
 
-// The goal differences of a games.csv, in game order.
-std::vector<int> goal_differences(const fs::path& file) {
+// Column `column` (0-based, named `name` in messages) of every row of a CSV file after its
+// header; `what` says what kind of folder holds the file.
+std::vector<double> csv_column(const fs::path& file, std::size_t column, const char* name, const char* what) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read (is this a soccer series folder?)");
-  std::vector<int> out;
+  if (!in) throw std::runtime_error(file.string() + ": cannot read (is this " + what + "?)");
+  std::vector<double> out;
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
     const std::vector<std::string> f = csv_fields(line);
-    if (f.size() < 5) throw std::runtime_error(file.string() + ": a row without a goal_difference column: " + line);
-    out.push_back(std::stoi(f[4]));
+    if (f.size() <= column) throw std::runtime_error(file.string() + ": a row without a " + name + " column: " + line);
+    out.push_back(std::stod(f[column]));
   }
   return out;
 }
 
+// The goal differences of a games.csv, in game order.
+std::vector<double> goal_differences(const fs::path& file) {
+  return csv_column(file, 4, "goal_difference", "a soccer series folder");
+}
+
 // Per bin: first game, mean goal difference, win rate.
-void write_bins(const std::vector<int>& d, std::size_t bin, const fs::path& data) {
+void write_bins(const std::vector<double>& d, std::size_t bin, const fs::path& data) {
   std::ofstream out(data);
   for (std::size_t b = 0; b < d.size(); b += bin) {
     const std::size_t e = std::min(d.size(), b + bin);
@@ -141,25 +147,15 @@ std::string metrics_script(const PlotRequest& r, const fs::path& dir) {
   return s.str();
 }
 
-// The episode lengths of an episodes.csv (its third column), in episode order.
+// The episode lengths of an episodes.csv, in episode order.
 std::vector<double> episode_lengths(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read (is this a run folder of an episodic run?)");
-  std::vector<double> out;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = csv_fields(line);
-    if (f.size() < 3) throw std::runtime_error(file.string() + ": a row without a length column: " + line);
-    out.push_back(std::stod(f[2]));
-  }
-  return out;
+  return csv_column(file, 2, "length", "a run folder of an episodic run");
 }
 
 // One run's curve: goal difference per bin (series) or episode length per episode.
 std::vector<double> curve_of(const fs::path& run, std::size_t bin) {
   if (!fs::exists(run / "games.csv")) return episode_lengths(run / "episodes.csv");
-  const std::vector<int> d = goal_differences(run / "games.csv");
+  const std::vector<double> d = goal_differences(run / "games.csv");
   std::vector<double> bins;
   for (std::size_t b = 0; b < d.size(); b += bin) {
     double sum = 0;

@@ -78,19 +78,6 @@ bool wants_rupee(const RunSettings& run) {
   return std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end();
 }
 
-void write_metrics(MetricsWriter& metrics, const Horde& horde, const std::vector<std::string>& wanted) {
-  const auto& demons = horde.model().demons();
-  for (std::size_t d = 0; d < demons.size(); ++d) {
-    const DemonReport& r = horde.report(static_cast<Index>(d));
-    for (const auto& m : wanted) {
-      if (m == "prediction") metrics.row(horde.steps(), demons[d].decl.name, "prediction", r.prediction);
-      else if (m == "td_error") metrics.row(horde.steps(), demons[d].decl.name, "td_error", r.delta);
-      else if (m == "ude") metrics.row(horde.steps(), demons[d].decl.name, "ude", r.ude);
-      else if (m == "rupee") metrics.row(horde.steps(), demons[d].decl.name, "rupee", r.rupee);
-    }
-  }
-}
-
 // timing.csv: one row "step,wall_time" (seconds since the run began, 3 decimals).
 void write_timing(CsvLog& timing, std::uint64_t step, double seconds) {
   char buf[64];
@@ -195,7 +182,7 @@ void step_once(Session& s, const RunClock& clock) {
   for (std::size_t d = 0; d < s.totals.abs_delta_sum.size(); ++d)
     s.totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
   if (horde.steps() % run.log_interval == 0) {
-    write_metrics(*s.metrics, horde, run.metrics);
+    s.metrics->demon_rows(horde, run.metrics);
     write_timing(*s.timing, horde.steps(), clock());
   }
   if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, clock());
@@ -218,7 +205,7 @@ void close_records(Session& s, const RunClock& clock, const std::string& status,
   s.totals.episodes = horde.episodes();
   s.totals.seconds = clock();
   if (horde.steps() % s.run.log_interval != 0 && horde.steps() > 0) {
-    write_metrics(*s.metrics, horde, s.run.metrics);
+    s.metrics->demon_rows(horde, s.run.metrics);
     write_timing(*s.timing, horde.steps(), s.totals.seconds);
   }
   s.metrics->flush();

@@ -8,6 +8,7 @@
 
 #include "apps/horde/csv_log.h"
 #include "apps/horde/json_writer.h"
+#include "core/horde/horde.h"
 
 namespace horde {
 namespace fs = std::filesystem;
@@ -114,6 +115,20 @@ std::uint64_t MetricsWriter::bytes() {
   out_.flush();
   if (!out_) throw std::runtime_error(file_.string() + ": cannot write metrics (disk full?)");
   return fs::file_size(file_);
+}
+
+void MetricsWriter::demon_rows(const Horde& horde, const std::vector<std::string>& wanted, const std::string& prefix) {
+  const auto& demons = horde.model().demons();
+  for (std::size_t d = 0; d < demons.size(); ++d) {
+    const DemonReport& r = horde.report(static_cast<Index>(d));
+    const std::string name = prefix + demons[d].decl.name;
+    for (const auto& m : wanted) {
+      if (m == "prediction") row(horde.steps(), name, "prediction", r.prediction);
+      else if (m == "td_error") row(horde.steps(), name, "td_error", r.delta);
+      else if (m == "ude") row(horde.steps(), name, "ude", r.ude);
+      else if (m == "rupee") row(horde.steps(), name, "rupee", r.rupee);
+    }
+  }
 }
 
 void MetricsWriter::row(std::uint64_t step, const std::string& demon, const char* metric, double value) {

@@ -45,6 +45,8 @@ class RunRecord {
   std::filesystem::path folder_;
 };
 
+class Horde;  // core/horde/horde.h
+
 // metrics.csv in long format: step,demon,metric,value.
 class MetricsWriter {
  public:
@@ -53,6 +55,9 @@ class MetricsWriter {
   // rows written after the checkpoint are dropped, so none is duplicated or lost.
   MetricsWriter(const std::filesystem::path& file, std::uint64_t bytes);
   void row(std::uint64_t step, const std::string& demon, const char* metric, double value);
+  // One row per demon of `horde` and metric of `wanted` (prediction, td_error, ude, rupee) at
+  // its step count; demon names get `prefix` (a series' "agent1.").
+  void demon_rows(const Horde& horde, const std::vector<std::string>& wanted, const std::string& prefix = "");
   void flush() { out_.flush(); }
   std::uint64_t bytes();  // the file's size with every row so far written (flushes)
 

@@ -11,23 +11,10 @@ using soccer::GameRecord;
 const char* const kGamesHeader = "game,opponent,goals_for,goals_against,goal_difference,result,cycles,striker_changes,decisions\n";
 
 Tally tally(const std::vector<GameRecord>& games, std::size_t begin, std::size_t end) {
-  Tally t;
-  double sum = 0, ss = 0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const int d = games[k].difference();
-    (d > 0 ? t.wins : d == 0 ? t.draws : t.losses)++;
-    sum += d;
-    t.goals_for += games[k].goals_for;
-    t.goals_against += games[k].goals_against;
-  }
-  const double n = static_cast<double>(end - begin);
-  if (n == 0) return t;
-  t.mean = sum / n;
-  for (std::size_t k = begin; k < end; ++k) ss += (games[k].difference() - t.mean) * (games[k].difference() - t.mean);
-  t.sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0;
-  t.goals_for /= n;
-  t.goals_against /= n;
-  return t;
+  std::vector<soccer::GameResult> results;
+  results.reserve(end - begin);
+  for (std::size_t k = begin; k < end; ++k) results.push_back(soccer::GameResult{{games[k].goals_for, games[k].goals_against}});
+  return soccer::summarise(results);
 }
 
 namespace {
@@ -37,10 +24,10 @@ void write_tally(JsonWriter& json, const Tally& t) {
       .field("wins", t.wins)
       .field("draws", t.draws)
       .field("losses", t.losses)
-      .field("mean_goal_difference", t.mean)
-      .field("sd_goal_difference", t.sd)
-      .field("mean_goals_for", t.goals_for)
-      .field("mean_goals_against", t.goals_against);
+      .field("mean_goal_difference", t.mean_difference)
+      .field("sd_goal_difference", t.sd_difference)
+      .field("mean_goals_for", t.mean_for)
+      .field("mean_goals_against", t.mean_against);
 }
 
 }  // namespace
@@ -57,12 +44,6 @@ void write_series(JsonWriter& json, const std::vector<GameRecord>& games, std::s
   json.end_array().end_object();
 }
 
-std::string format_tally(const Tally& t) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "W/D/L %d/%d/%d  goal difference %+.2f +- %.2f (goals %.2f : %.2f, %d games)", t.wins,
-                t.draws, t.losses, t.mean, t.sd, t.goals_for, t.goals_against, t.games());
-  return buf;
-}
 
 std::vector<GameRecord> read_games(const std::filesystem::path& file, std::size_t count) {
   std::ifstream in(file);

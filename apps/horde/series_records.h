@@ -11,6 +11,7 @@
 
 #include "apps/horde/csv_log.h"
 #include "apps/horde/json_writer.h"
+#include "soccer/match.h"
 #include "soccer/role_series.h"
 
 namespace horde {
@@ -43,18 +44,12 @@ class CsvFile {
 };
 
 // W/D/L and the goal difference's mean and sample sd over a range of games.
-struct Tally {
-  int wins = 0, draws = 0, losses = 0;
-  double mean = 0, sd = 0, goals_for = 0, goals_against = 0;
-  int games() const { return wins + draws + losses; }
-};
+using Tally = soccer::SeriesResult;  // W/D/L, the goal difference's mean and sd, goals for and against
 
 // The tally of games [begin, end).
 Tally tally(const std::vector<soccer::GameRecord>& games, std::size_t begin, std::size_t end);
 // The series as a JSON object: the tally of all games, then "bins" of `bin` games each.
 void write_series(JsonWriter& json, const std::vector<soccer::GameRecord>& games, std::size_t bin);
-// One line: "W/D/L 12/5/3  goal difference +0.45 +- 1.02 (goals 1.20 : 0.75, 20 games)".
-std::string format_tally(const Tally& t);
 // The first `count` rows of a games.csv (std::runtime_error naming the file if it has fewer).
 std::vector<soccer::GameRecord> read_games(const std::filesystem::path& file, std::size_t count);
 

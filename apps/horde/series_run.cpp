@@ -41,7 +41,7 @@ class SeriesProgress {
     char buf[200];
     std::snprintf(buf, sizeof buf, "game %llu/%llu  W/D/L %d/%d/%d  goal difference %+.2f  %.0f s, ETA %.0f s",
                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(games_), t.wins, t.draws,
-                  t.losses, t.mean, seconds, eta);
+                  t.losses, t.mean_difference, seconds, eta);
     std::cerr << (terminal_ ? "\r" : "") << buf << (terminal_ ? "\033[K" : "\n") << std::flush;
   }
   void finish() {
@@ -76,25 +76,15 @@ struct SeriesSession {
 // summary keeps rupee and peak_rupee for other readings.
 bool learned_by_rupee(Real rupee, double peak) { return peak > 0 && static_cast<double>(rupee) < 0.25 * peak; }
 
-std::string agent_demon(const SeriesSession& s, std::size_t agent, std::size_t demon) {
-  return "agent" + std::to_string(s.series->slot(agent)) + "." + s.series->horde(agent).model().demons()[demon].decl.name;
-}
-
 void write_metrics(SeriesSession& s, MetricsWriter& metrics) {
   if (!s.series) return;
   const auto& wanted = s.run.metrics;
   const std::size_t demons = s.series->horde(0).model().demons().size();
   for (std::size_t a = 0; a < s.series->agents(); ++a) {
     const Horde& h = s.series->horde(a);
+    metrics.demon_rows(h, wanted, "agent" + std::to_string(s.series->slot(a)) + ".");
     for (std::size_t d = 0; d < demons; ++d) {
       const DemonReport& r = h.report(static_cast<Index>(d));
-      const std::string name = agent_demon(s, a, d);
-      for (const auto& m : wanted) {
-        if (m == "prediction") metrics.row(h.steps(), name, "prediction", r.prediction);
-        else if (m == "td_error") metrics.row(h.steps(), name, "td_error", r.delta);
-        else if (m == "ude") metrics.row(h.steps(), name, "ude", r.ude);
-        else if (m == "rupee") metrics.row(h.steps(), name, "rupee", r.rupee);
-      }
       if (h.monitors_rupee()) {
         double& peak = s.peak_rupee[a * demons + d];
         peak = std::max(peak, static_cast<double>(r.rupee));
@@ -288,15 +278,15 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   std::cout << "series " << status << ": " << c.team << " against ";
   for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? "/" : "") << c.opponents[k];
   std::cout << ", " << c.team_size << "v" << c.team_size << ", " << s.seconds << " s\n";
-  std::cout << "  " << c.team << ":  " << format_tally(all) << "\n";
+  std::cout << "  " << c.team << ":  " << soccer::format_series(all) << "\n";
   const std::size_t bin = s.run.bin_games, n = s.games.size();
-  if (n > bin) std::cout << "  last " << bin << " games: " << format_tally(tally(s.games, n - bin, n)) << "\n";
+  if (n > bin) std::cout << "  last " << bin << " games: " << soccer::format_series(tally(s.games, n - bin, n)) << "\n";
   if (!s.baseline.empty()) {
     std::cout << "  " << s.run.compare_with << " on the same game seeds: "
-              << format_tally(tally(s.baseline, 0, s.baseline.size())) << "\n";
+              << soccer::format_series(tally(s.baseline, 0, s.baseline.size())) << "\n";
     if (n > bin)
       std::cout << "  " << s.run.compare_with << ", last " << bin << " games: "
-                << format_tally(tally(s.baseline, n - bin, n)) << "\n";
+                << soccer::format_series(tally(s.baseline, n - bin, n)) << "\n";
   }
   if (s.series && s.series->horde(0).monitors_rupee()) print_learned(s);
   if (status != "done") std::cerr << "horde: run " << status << ": " << reason << "\n";
