@@ -479,6 +479,7 @@ RunSettings read_run_settings(const Spec& run) {
   if (const Spec* record = run.find("record")) {
     if (const Spec* f = record->find("folder"); f && f->is_string()) s.runs_folder = f->as_string();
     if (const Spec* t = record->find("trajectory"); t && t->is_bool()) s.record_trajectory = t->as_bool();
+    if (const Spec* h = record->find("heartbeat"); h && h->is_number()) s.heartbeat_seconds = h->as_number();
   }
   return s;
 }

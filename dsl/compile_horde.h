@@ -31,6 +31,7 @@ struct RunSettings {
   std::vector<std::string> metrics;    // prediction, td_error, rupee, ude
   bool record_trajectory = false;      // write experience.hxp
   std::string runs_folder = "runs";    // where run folders go
+  double heartbeat_seconds = 10;       // between two rewrites of status.json while running
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
   std::string compare_with = "none";   // soccer_roles: the baseline played on the same game seeds
   std::uint64_t bin_games = 20;        // soccer_roles: games per bin of the summary

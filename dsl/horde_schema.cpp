@@ -57,6 +57,8 @@ Schema run_schema() {
   Schema record = Schema::record({
       defaulted("folder", Schema::string(), Spec::string("runs"), "folder that holds the run folders"),
       defaulted("trajectory", Schema::boolean(), Spec::boolean(false), "also record every step's observation"),
+      defaulted("heartbeat", Schema::number().at_least(0), Spec::real(10),
+                "seconds between two rewrites of status.json while the run goes on (a killed run shows a stale one)"),
   });
   Schema run = Schema::record({
       defaulted("steps", Schema::integer().at_least(0), Spec::integer(100000), "step limit (0: none)"),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "apps/horde/multirun.h"
 #include "apps/horde/whole_number.h"
 
 namespace horde {
@@ -56,8 +57,9 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "                         learn every demon of CONFIG; results in <run.record.folder>/<config>/<time>/\n"
      "                         (run.record.folder defaults to runs; or --out DIR); a config error makes no folder\n"},
     {"run",
-     "  run --resume DIR [--threads N] [--quiet]\n"
-     "                         continue an interrupted run from its last checkpoint (run.checkpoint_every)\n"},
+     "  run --resume DIR [run.steps=N | run.episodes=N | environment.games=N] [--threads N] [--quiet]\n"
+     "                         continue an interrupted run from its last checkpoint (run.checkpoint_every);\n"
+     "                         with a larger length, extend a run that is done\n"},
     {"run",
      "  run -m CONFIG key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
      "                         the same as sweep: one run per combination and seed\n"},
@@ -199,9 +201,10 @@ CommandLine parse_command_line(int argc, char** argv) {
     if (!c.positional.empty())
       throw UsageError("run --resume DIR: expected no CONFIG (the run continues with the config recorded in DIR), got '" +
                        c.positional[0] + "'");
-    if (!c.overrides.empty())
-      throw UsageError("run --resume DIR: overrides are not allowed (the run continues with the config recorded in DIR), got '" +
-                       c.overrides[0] + "'");
+    for (const std::string& o : c.overrides)
+      if (!extends_run(o))
+        throw UsageError("run --resume DIR: the run continues with the config recorded in DIR; the only overrides "
+                         "allowed make it longer (run.steps=N, run.episodes=N, environment.games=N), got '" + o + "'");
   }
   if (!c.metric.empty() && c.command != "plot") throw UsageError("--metric goes with plot");
   if (c.command == "plot" && (c.positional.empty() || !c.overrides.empty()))
@@ -218,6 +221,13 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (!c.out.empty() && !c.resume.empty()) throw UsageError("--out and --resume exclude each other");
   if (c.provenance && c.command != "print-config") throw UsageError("--provenance goes with print-config");
   return c;
+}
+
+bool extends_run(const std::string& override_text) {
+  const auto parts = split_override(override_text);
+  if (!parts) return false;
+  const std::string& key = parts->first;
+  return key == "run.steps" || key == "run.episodes" || key == "environment.games";
 }
 
 }  // namespace horde

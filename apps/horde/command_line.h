@@ -39,6 +39,10 @@ struct CommandLine {
 // Parses argv[1..]; UsageError on a bad command line.
 CommandLine parse_command_line(int argc, char** argv);
 
+// True for an override that only makes a run longer (run.steps, run.episodes, environment.games):
+// the ones `run --resume DIR` accepts, to extend a run.
+bool extends_run(const std::string& override_text);
+
 // The help text.
 std::string usage();
 // The usage lines of one command (`horde COMMAND --help`, `horde help COMMAND`).

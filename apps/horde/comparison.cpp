@@ -54,7 +54,11 @@ class Collector {
 
   // The table, once every input is in.
   Comparison finish() {
-    if (runs_.empty()) throw std::runtime_error("no finished run to report on");
+    if (runs_.empty()) {
+      std::string why;
+      for (const std::string& note : notes_) why += "\n  " + note;
+      throw std::runtime_error("no finished run to report on" + why);
+    }
     if (metrics_.empty()) metrics_ = default_metrics(runs_.front().summary);
     if (baseline_.empty()) baseline_ = variants_.front().name;
     fill_changes();

@@ -1,6 +1,9 @@
 #include "apps/horde/csv_log.h"
 
+#include <cerrno>
 #include <stdexcept>
+
+#include "apps/horde/checked_files.h"
 
 namespace horde {
 namespace fs = std::filesystem;
@@ -21,17 +24,37 @@ void cut_back(const fs::path& file, std::uint64_t bytes) {
   if (ec) throw std::runtime_error(file.string() + ": cannot cut back to byte " + std::to_string(bytes));
 }
 
+std::string dropped_after_checkpoint(const std::vector<std::pair<fs::path, std::uint64_t>>& files, const std::string& at) {
+  std::string list;
+  for (const auto& [file, offset] : files) {
+    std::error_code ec;
+    const std::uint64_t size = fs::file_size(file, ec);
+    if (ec || size <= offset) continue;
+    list += (list.empty() ? "" : ", ") + file.filename().string() + " " + std::to_string(size - offset) + " bytes";
+  }
+  if (list.empty()) return "";
+  return "resume: dropping what was written after the checkpoint at " + at + " (" + list +
+         "); those rows are written again";
+}
+
 CsvLog::CsvLog(const fs::path& file, std::uint64_t bytes) : file_(file) {
   cut_back(file, bytes);
   out_.open(file, std::ios::app);
   if (!out_) throw std::runtime_error(file.string() + ": cannot write");
 }
 
-void CsvLog::line(const std::string& text) { out_ << text << '\n'; }
+void CsvLog::line(const std::string& text) {
+  out_ << text << '\n';
+  if (!out_) throw write_error(file_, errno);
+}
+
+void CsvLog::flush() {
+  out_.flush();
+  if (!out_) throw write_error(file_, errno);
+}
 
 std::uint64_t CsvLog::bytes() {
-  out_.flush();
-  if (!out_) throw std::runtime_error(file_.string() + ": cannot write (disk full?)");
+  flush();
   return fs::file_size(file_);
 }
 

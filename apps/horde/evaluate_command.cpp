@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "apps/horde/commands.h"
-#include "apps/horde/json_writer.h"
+#include "apps/horde/json_file.h"
 #include "apps/horde/recorded_config.h"
 #include "apps/horde/series_records.h"
 #include "apps/horde/statistics.h"
@@ -54,36 +54,25 @@ int evaluate_command(const CommandLine& c) {
   const std::size_t first = c.first_game.value_or(kHeldOutFirstGame);
   const std::string baseline_team = run.compare_with == "none" ? "hand_tuned" : run.compare_with;
   const RunRecord out(c.out.empty() ? (trained.folder() / "evaluation").string() : c.out, "evaluation");
-  CsvFile ours_csv(out.path("games.csv"), kGamesHeader), theirs_csv(out.path("baseline.csv"), kGamesHeader);
+  CsvLog ours_csv(out.path("games.csv"), kGamesHeader), theirs_csv(out.path("baseline.csv"), kGamesHeader);
   std::vector<soccer::GameRecord> ours, theirs;
   for (std::size_t g = first; g < first + games; ++g) {
     ours.push_back(series.play_frozen(g));
     theirs.push_back(soccer::play_fixed_game(env.config(), baseline_team, run.seed, g));
-    ours_csv.row(ours.back());
-    theirs_csv.row(theirs.back());
+    ours_csv.line(games_row(ours.back()));
+    theirs_csv.line(games_row(theirs.back()));
   }
-  ours_csv.bytes();
-  theirs_csv.bytes();
+  ours_csv.flush();
+  theirs_csv.flush();
   const SampleSummary adv = summarize(paired_differences(ours, theirs));  // mean and 95 % CI (Student's t)
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object()
-      .field("trained", trained.folder().string())
-      .field("first_game", static_cast<std::uint64_t>(first))
-      .field("games", static_cast<std::uint64_t>(games))
-      .field("baseline_team", baseline_team)
-      .key("learned");
-  write_series(json, ours, games);
-  json.key("baseline");
-  write_series(json, theirs, games);
-  json.key("advantage")
-      .begin_object()
-      .field("mean_goal_difference", adv.mean)
-      .field("ci95_low", adv.ci_low)
-      .field("ci95_high", adv.ci_high)
-      .end_object()
-      .end_object();
-  out.write_text("summary.json", text.str());
+  Json json = {{"trained", trained.folder().string()},
+               {"first_game", first},
+               {"games", games},
+               {"baseline_team", baseline_team},
+               {"learned", series_json(ours, games)},
+               {"baseline", series_json(theirs, games)},
+               {"advantage", {{"mean_goal_difference", adv.mean}, {"ci95_low", adv.ci_low}, {"ci95_high", adv.ci_high}}}};
+  out.write_text("summary.json", json_text(json));
   std::cout << "evaluation of " << folder << " (frozen, no exploration), games " << first << ".." << first + games - 1
             << ":\n  learned:     " << soccer::format_series(tally(ours, 0, ours.size())) << "\n  " << baseline_team
             << ": " << soccer::format_series(tally(theirs, 0, theirs.size())) << "\n";

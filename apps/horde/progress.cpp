@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <iostream>
+
+#include "apps/horde/console_log.h"
 
 namespace horde {
 namespace {
@@ -53,11 +56,14 @@ void Progress::draw(std::uint64_t steps, std::uint64_t episodes, bool final) {
                   duration(elapsed).c_str());
   }
   line += buf;
-  if (terminal_)
+  if (terminal_) {  // redrawn in place, past std::cerr, so that console.log gets only the final line
+    std::cerr.flush();
     std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final ? "\n" : "");
-  else
-    std::fprintf(stderr, "%s\n", line.c_str());
-  std::fflush(stderr);
+    std::fflush(stderr);
+    if (final) ConsoleLog::note(line);
+  } else {
+    std::cerr << line << std::endl;
+  }
 }
 
 }  // namespace horde

@@ -7,41 +7,42 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/json_file.h"
+#include "core/rng.h"
 #include "dsl/canonical_yaml.h"
 
 namespace horde {
 
-namespace {
-
-// A string field of a JSON object written by JsonWriter ("" when absent).
-std::string json_string(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": \"");
-  if (at == std::string::npos) return "";
-  std::string out;
-  for (std::size_t k = at + key.size() + 5; k < json.size() && json[k] != '"'; ++k) {
-    if (json[k] == '\\' && k + 1 < json.size()) ++k;
-    out += json[k];
-  }
-  return out;
-}
-
-}  // namespace
 
 // The config a resumed run continues with: the folder's config.yaml itself when it loads on
 // its own, else (Lua functions cannot be printed back) the recorded config and overrides,
 // which must still resolve to exactly config.yaml, with every file unchanged since the run
 // began (the copies in the folder are the reference).
+namespace {
+
+// overrides.txt, one override a line.
+std::vector<std::string> recorded_overrides(const RunRecord& record) {
+  std::vector<std::string> overrides;
+  std::istringstream lines(record.read_text("overrides.txt"));
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) overrides.push_back(line);
+  return overrides;
+}
+
+// The config file the run began with (meta.json's "config").
+std::string original_config(const RunRecord& record) {
+  const std::string original = read_json_file(record.path("meta.json")).value("config", "");
+  if (original.empty()) throw std::runtime_error(record.path("meta.json").string() + ": no \"config\" recorded");
+  return original;
+}
+
+}  // namespace
+
 LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yaml) {
   LoadedHorde loaded = load_horde(record.path("config.yaml").string(), {}, true);
   if (!loaded.ok()) {
-    const std::string meta = record.read_text("meta.json");
-    const std::string original = json_string(meta, "config");
-    std::vector<std::string> overrides;
-    std::istringstream lines(record.read_text("overrides.txt"));
-    for (std::string line; std::getline(lines, line);)
-      if (!line.empty()) overrides.push_back(line);
-    if (original.empty()) throw std::runtime_error(record.path("meta.json").string() + ": no \"config\" recorded");
-    loaded = load_horde(original, overrides, true);
+    const std::string original = original_config(record);
+    loaded = load_horde(original, recorded_overrides(record), true);
     if (!loaded.ok()) {
       std::cerr << loaded.config.diagnostics.report();
       throw std::runtime_error(original + ": the recorded config no longer loads; cannot resume");
@@ -61,6 +62,39 @@ LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yam
                              ": the recorded config no longer resolves to it (was a registry or default changed?); "
                              "cannot resume");
   return loaded;
+}
+
+ResumedConfig load_resumed_config(const RunRecord& record, const std::vector<std::string>& extension) {
+  ResumedConfig r;
+  const std::string recorded = record.read_text("config.yaml");
+  if (recorded.empty()) throw std::runtime_error(record.path("config.yaml").string() + ": missing; cannot resume");
+  r.checkpoint_hash = hash_name(recorded);
+  r.loaded = load_recorded_config(record, recorded);
+  r.yaml = recorded;
+  r.extension = extension;
+  if (extension.empty()) return r;
+  // The recorded config loaded again with the extension on top, the same way it loaded above.
+  LoadedHorde longer = load_horde(record.path("config.yaml").string(), extension, true);
+  if (!longer.config.ok() || !longer.ok()) {
+    std::vector<std::string> overrides = recorded_overrides(record);
+    overrides.insert(overrides.end(), extension.begin(), extension.end());
+    longer = load_horde(original_config(record), overrides, true);
+  }
+  if (!longer.ok()) {
+    std::cerr << longer.config.diagnostics.report();
+    throw std::runtime_error(record.folder().string() + ": the extension does not apply; cannot resume");
+  }
+  r.yaml = print_yaml(longer.config.spec);
+  r.loaded = std::move(longer);
+  return r;
+}
+
+void record_extension(const RunRecord& record, const ResumedConfig& config) {
+  if (config.extension.empty()) return;
+  std::string overrides = record.read_text("overrides.txt");
+  for (const std::string& o : config.extension) overrides += o + "\n";
+  record.write_text("overrides.txt", overrides);
+  record.write_text("config.yaml", config.yaml);
 }
 
 }  // namespace horde

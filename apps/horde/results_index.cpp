@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "apps/horde/summary_metrics.h"
+#include "apps/horde/utc_time.h"
 
 namespace horde {
 namespace {
@@ -20,15 +21,6 @@ constexpr const char* kSchema =
     "CREATE TABLE IF NOT EXISTS metrics (sweep TEXT NOT NULL, variant TEXT NOT NULL, seed INTEGER NOT NULL,"
     " metric TEXT NOT NULL, value REAL, PRIMARY KEY (sweep, variant, seed, metric));";
 
-// Now in UTC (ISO 8601).
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // A prepared statement, finalized when it goes.
 class Statement {

@@ -11,9 +11,10 @@
 
 #include "apps/horde/build_info.h"
 #include "apps/horde/commands.h"
+#include "apps/horde/console_log.h"
 #include "apps/horde/csv_log.h"
 #include "apps/horde/episode_log.h"
-#include "apps/horde/json_writer.h"
+#include "apps/horde/json_file.h"
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
 #include "apps/horde/progress.h"
@@ -21,6 +22,7 @@
 #include "apps/horde/run_record.h"
 #include "apps/horde/interrupt.h"
 #include "apps/horde/run_files.h"
+#include "apps/horde/run_outcome.h"
 #include "apps/horde/series_run.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
@@ -41,6 +43,7 @@ struct Totals {
 
 // What one run (fresh or resumed) works with while it learns.
 struct Session {
+  Session(RunRecord r, LoadedHorde l) : record(std::move(r)), loaded(std::move(l)) {}
   RunRecord record;
   LoadedHorde loaded;
   RunSettings run;
@@ -54,6 +57,8 @@ struct Session {
   std::unique_ptr<EpisodeLog> episode_log;  // the control demons' returns per episode
   std::unique_ptr<CsvLog> episodes;         // episodes.csv
   std::unique_ptr<CsvLog> timing;           // timing.csv: step,wall_time every log interval
+  std::unique_ptr<ConsoleLog> console;      // console.log: a copy of what the run prints
+  std::chrono::steady_clock::time_point heartbeat = std::chrono::steady_clock::now();  // status.json last written
 };
 
 // Where the run's files stood at a checkpoint (bytes; the experience also in records).
@@ -86,24 +91,22 @@ void write_timing(CsvLog& timing, std::uint64_t step, double seconds) {
 }
 
 // The mean returns of a control demon: over every episode and over the last tenth.
-void write_returns(JsonWriter& json, const EpisodeLog& log, const std::string& demon) {
+void add_returns(Json& json, const EpisodeLog& log, const std::string& demon) {
   const std::size_t n = log.episodes(), tail = std::max<std::size_t>(1, n / 10);
   for (std::size_t k = 0; k < log.control_demons(); ++k) {
     if (log.demon_name(k) != demon || n == 0) continue;
-    json.field("mean_return", log.mean_return_last(k, n)).field("mean_return_last_tenth", log.mean_return_last(k, tail));
+    json["mean_return"] = log.mean_return_last(k, n);
+    json["mean_return_last_tenth"] = log.mean_return_last(k, tail);
   }
 }
 
 void write_summary(const RunRecord& record, const Horde& horde, const Totals& t, const EpisodeLog& episodes,
                    const std::string& status) {
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object()
-      .field("status", status)
-      .field("steps", t.steps)
-      .field("episodes", t.episodes)
-      .field("seconds", t.seconds)
-      .field("steps_per_second", t.seconds > 0 ? static_cast<double>(t.steps) / t.seconds : 0.0);
+  Json json = {{"status", status},
+               {"steps", t.steps},
+               {"episodes", t.episodes},
+               {"seconds", t.seconds},
+               {"steps_per_second", t.seconds > 0 ? static_cast<double>(t.steps) / t.seconds : 0.0}};
   if (!t.episode_lengths.empty()) {
     const std::size_t n = t.episode_lengths.size(), tail = std::max<std::size_t>(1, n / 10);
     double all = 0, last = 0;
@@ -111,28 +114,26 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
       all += static_cast<double>(t.episode_lengths[k]);
       if (k + tail >= n) last += static_cast<double>(t.episode_lengths[k]);
     }
-    json.field("mean_episode_steps", all / static_cast<double>(n))
-        .field("mean_episode_steps_last_tenth", last / static_cast<double>(tail));
+    json["mean_episode_steps"] = all / static_cast<double>(n);
+    json["mean_episode_steps_last_tenth"] = last / static_cast<double>(tail);
   }
-  json.key("demons").begin_array();
+  Json rows = Json::array();
   const auto& demons = horde.model().demons();
   for (std::size_t d = 0; d < demons.size(); ++d) {
     const DemonReport& r = horde.report(static_cast<Index>(d));
-    json.begin_object()
-        .field("name", demons[d].decl.name)
-        .field("learner", learner_kind_name(demons[d].decl.learner))
-        .field("prediction", static_cast<double>(r.prediction))
-        .field("td_error", static_cast<double>(r.delta))
-        .field("mean_abs_td_error", t.steps ? t.abs_delta_sum[d] / static_cast<double>(t.steps) : 0.0)
-        .field("ude", static_cast<double>(r.ude));
-    if (horde.monitors_rupee()) json.field("rupee", static_cast<double>(r.rupee));
-    write_returns(json, episodes, demons[d].decl.name);
-    json.end_object();
+    Json row = {{"name", demons[d].decl.name},
+                {"learner", learner_kind_name(demons[d].decl.learner)},
+                {"prediction", static_cast<double>(r.prediction)},
+                {"td_error", static_cast<double>(r.delta)},
+                {"mean_abs_td_error", t.steps ? t.abs_delta_sum[d] / static_cast<double>(t.steps) : 0.0},
+                {"ude", static_cast<double>(r.ude)}};
+    if (horde.monitors_rupee()) row["rupee"] = static_cast<double>(r.rupee);
+    add_returns(row, episodes, demons[d].decl.name);
+    rows.push_back(std::move(row));
   }
-  json.end_array().end_object();
-  record.write_text("summary.json", text.str());
+  json["demons"] = std::move(rows);
+  record.write_text("summary.json", json_text(json));
 }
-
 
 // The run's own part of a checkpoint, after the Horde's: totals, episode returns and where
 // the files stood.
@@ -170,6 +171,15 @@ void write_checkpoint(Session& s, double seconds) {
   s.record.set_status("running", "", totals.steps, s.checkpoint_step);
 }
 
+// The heartbeat: status.json rewritten (with the bytes of metrics.csv known whole) once
+// run.record.heartbeat seconds have passed since it was last written.
+void beat(Session& s) {
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - s.heartbeat).count() < s.run.heartbeat_seconds) return;
+  s.heartbeat = now;
+  s.record.set_status("running", "", s.horde->steps(), s.checkpoint_step, static_cast<std::int64_t>(s.metrics->bytes()));
+}
+
 // One step: learn, then record the experience, the episode, the totals, the log and the checkpoint.
 void step_once(Session& s, const RunClock& clock) {
   Horde& horde = *s.horde;
@@ -186,6 +196,7 @@ void step_once(Session& s, const RunClock& clock) {
     write_timing(*s.timing, horde.steps(), clock());
   }
   if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, clock());
+  if ((horde.steps() & 255) == 0) beat(s);
 }
 
 // The reason an interrupted run records; it checkpoints first when the run checkpoints.
@@ -198,22 +209,37 @@ std::string stop_on_interrupt(Session& s, const RunClock& clock) {
   return reason;
 }
 
-// After the loop: the last log line, every file flushed, summary.json and status.json.
-void close_records(Session& s, const RunClock& clock, const std::string& status, const std::string& reason) {
+// After the loop: a done run that checkpoints keeps its final state (so that it can be
+// extended, and evaluated) before the last log line; then every file flushed, summary.json,
+// meta.json's end and status.json. A record that cannot be written fails the run: `status`
+// and `reason` say so, and what can still be written is.
+void close_records(Session& s, const RunClock& clock, std::string& status, std::string& reason) {
   Horde& horde = *s.horde;
   s.totals.steps = horde.steps();
   s.totals.episodes = horde.episodes();
   s.totals.seconds = clock();
-  if (horde.steps() % s.run.log_interval != 0 && horde.steps() > 0) {
-    s.metrics->demon_rows(horde, s.run.metrics);
-    write_timing(*s.timing, horde.steps(), s.totals.seconds);
+  auto attempt = [&](auto&& write) { attempt_write(status, reason, write); };
+
+  if (status == "done" && s.run.checkpoint_every > 0 && static_cast<std::int64_t>(horde.steps()) != s.checkpoint_step)
+    attempt([&] { write_checkpoint(s, s.totals.seconds); });
+  attempt([&] {
+    if (horde.steps() % s.run.log_interval != 0 && horde.steps() > 0) {
+      s.metrics->demon_rows(horde, s.run.metrics);
+      write_timing(*s.timing, horde.steps(), s.totals.seconds);
+    }
+    s.metrics->flush();
+    s.episodes->flush();
+    s.timing->flush();
+    if (s.experience) s.experience->flush();
+  });
+  attempt([&] { finish_meta(s.record, status); });
+  attempt([&] { write_summary(s.record, horde, s.totals, *s.episode_log, status); });
+  try {
+    s.record.set_status(status, reason, s.totals.steps, s.checkpoint_step);
+  } catch (const std::exception& e) {
+    status = "failed";
+    reason += std::string("; and the status cannot be recorded: ") + e.what();
   }
-  s.metrics->flush();
-  s.episodes->flush();
-  s.timing->flush();
-  if (s.experience) s.experience->flush();
-  write_summary(s.record, horde, s.totals, *s.episode_log, status);
-  s.record.set_status(status, reason, s.totals.steps, s.checkpoint_step);
 }
 
 // The console's last lines: totals, the mean episode length and returns over the last tenth.
@@ -277,14 +303,25 @@ void require_checkpointable(const RunSettings& run, const Environment& env) {
                      env.name() + "' cannot be checkpointed; set run.checkpoint_every=0");
 }
 
+// Refuses an extension that does not make a finished run longer (run.steps or run.episodes
+// beyond what it has done); a run that is not done may simply go on.
+void check_extension(const RunRecord& record, const RunSettings& run, const Horde& horde) {
+  if (record.status() != "done") return;
+  const bool more_steps = run.steps > horde.steps(), more_episodes = run.episodes > horde.episodes();
+  const bool unbounded = run.steps == 0 && run.episodes == 0;
+  if (!more_steps && !more_episodes && !unbounded)
+    throw UsageError(record.folder().string() + ": the run is done after " + std::to_string(horde.steps()) + " steps and " +
+                     std::to_string(horde.episodes()) + " episodes; to extend it, give a larger run.steps or run.episodes");
+}
+
 int resume_run(const CommandLine& c) {
-  Session s{RunRecord::reopen(c.resume), {}, {}, 0, {}, {}, {}, {}, -1, true, {}, {}, {}};
-  const std::string yaml = s.record.read_text("config.yaml");
-  if (yaml.empty()) throw std::runtime_error(s.record.path("config.yaml").string() + ": missing; cannot resume");
-  s.config_hash = hash_name(yaml);
-  s.loaded = load_recorded_config(s.record, yaml);
-  if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(s.loaded.compiled.environment.get()))
-    return resume_role_series(c, std::move(s.record), s.loaded, *soccer);
+  RunRecord record = RunRecord::reopen(c.resume, !c.overrides.empty());
+  ResumedConfig config = load_resumed_config(record, c.overrides);
+  if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(config.loaded.compiled.environment.get()))
+    return resume_role_series(c, std::move(record), config, *soccer);
+  Session s(std::move(record), std::move(config.loaded));
+  s.config_hash = config.checkpoint_hash;
+  s.resumed = true;
   s.run = s.loaded.compiled.run;
   if (c.threads) s.run.threads = *c.threads;
   Environment& env = *s.loaded.compiled.environment;
@@ -300,16 +337,27 @@ int resume_run(const CommandLine& c) {
   run_fields(in, s.totals, files, *s.episode_log);
   in.finish();
   if (s.totals.abs_delta_sum.size() != s.horde->model().demons().size()) in.fail("the run totals do not match the demons");
+  if (!config.extension.empty()) check_extension(s.record, s.run, *s.horde);
   s.checkpoint_step = static_cast<std::int64_t>(s.horde->steps());
+  record_extension(s.record, config);
+  s.config_hash = hash_name(config.yaml);  // the checkpoints from here on carry the config it goes on with
+  s.console = std::make_unique<ConsoleLog>(s.record.path("console.log"));
+  const std::string dropped = dropped_after_checkpoint(
+      {{s.record.path("metrics.csv"), files.metrics}, {s.record.path("episodes.csv"), files.episodes},
+       {s.record.path("timing.csv"), files.timing}, {s.record.path("experience.hxp"), files.experience}},
+      "step " + std::to_string(s.horde->steps()));
+  if (!dropped.empty()) std::cerr << dropped << "\n";
   s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), files.metrics);
   s.episodes = std::make_unique<CsvLog>(s.record.path("episodes.csv"), files.episodes);
   s.timing = std::make_unique<CsvLog>(s.record.path("timing.csv"), files.timing);
   if (s.run.record_trajectory)
     s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
                                                       files.experience, files.experience_records);
-  s.record.set_status("running", "resumed at step " + std::to_string(s.horde->steps()), s.horde->steps(),
+  const std::string what = config.extension.empty() ? "resumed" : "extended";
+  s.record.set_status("running", what + " at step " + std::to_string(s.horde->steps()), s.horde->steps(),
                       s.checkpoint_step);
-  if (!c.quiet) std::cerr << "resuming " << s.record.folder().string() << " at step " << s.horde->steps() << "\n";
+  if (!c.quiet) std::cerr << (config.extension.empty() ? "resuming " : "extending ") << s.record.folder().string()
+                          << " at step " << s.horde->steps() << "\n";
   return learn(s, c);
 }
 
@@ -343,9 +391,11 @@ int run_command(const CommandLine& c) {
     return run_role_series(c, loaded, run, *soccer);
   require_checkpointable(run, *loaded.compiled.environment);
   const std::string yaml = print_yaml(loaded.config.spec);
-  Session s{RunRecord(c.out, config_name(path), run.runs_folder), std::move(loaded), run, hash_name(yaml),
-            {}, {}, {}, {}, -1, false, {}, {}, {}};
+  Session s(RunRecord(c.out, config_name(path), run.runs_folder), std::move(loaded));
+  s.run = run;
+  s.config_hash = hash_name(yaml);
   write_run_inputs(s.record, c, s.loaded, yaml, run);
+  s.console = std::make_unique<ConsoleLog>(s.record.path("console.log"));
 
   Environment& env = *s.loaded.compiled.environment;
   s.horde = std::make_unique<Horde>(*s.loaded.compiled.model, env, run.seed, run.threads);

@@ -2,11 +2,16 @@
 
 #include <unistd.h>
 
+#include <sys/utsname.h>
+
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "apps/horde/build_info.h"
-#include "apps/horde/json_writer.h"
+#include "apps/horde/json_file.h"
+#include "apps/horde/sweep_folder.h"
 #include "core/real.h"
 #include "core/rng.h"
 
@@ -26,30 +31,55 @@ std::string host_name() {
   return buf;
 }
 
+// The first line of `file` that starts with `key`, after it and its separator ("" when none).
+std::string line_value(const char* file, const std::string& key, char separator) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key, 0) != 0) continue;
+    const auto at = line.find(separator);
+    if (at == std::string::npos) continue;
+    std::string v = line.substr(at + 1);
+    while (!v.empty() && (v.front() == ' ' || v.front() == '\t' || v.front() == '"')) v.erase(v.begin());
+    while (!v.empty() && (v.back() == ' ' || v.back() == '"')) v.pop_back();
+    return v;
+  }
+  return "";
+}
+
+std::string cpu_model() {
+  const std::string m = line_value("/proc/cpuinfo", "model name", ':');
+  return m.empty() ? "unknown" : m;
+}
+
+// The distribution's name (os-release) and the kernel's release.
+std::string os_description() {
+  std::string os = line_value("/etc/os-release", "PRETTY_NAME", '=');
+  utsname u{};
+  if (uname(&u) == 0) os += (os.empty() ? "" : ", ") + std::string(u.sysname) + " " + u.release + " " + u.machine;
+  return os.empty() ? "unknown" : os;
+}
+
 void write_meta(const RunRecord& record, const CommandLine& c, const LoadedHorde& loaded, const std::string& yaml,
                 const RunSettings& run) {
-  const std::size_t threads = run.threads;
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object()
-      .field("config", c.positional[0])
-      .field("config_hash", hex(hash_name(yaml)))
-      .field("git_commit", build_commit())
-      .field("git_dirty", build_dirty())
-      .field("seed", run.seed)
-      .field("threads", static_cast<std::uint64_t>(threads))
-      .field("host", host_name())
-      .field("compiler", build_compiler())
-      .field("build_type", build_type())
-      .field("real", sizeof(Real) == 4 ? "float32" : "float64");
-  json.key("overrides").begin_array();
-  for (const auto& o : c.overrides) json.value(o);
-  json.end_array();
-  json.key("files").begin_array();
-  for (const auto& f : loaded.config.files) json.value(f);
-  json.end_array();
-  json.end_object();
-  record.write_text("meta.json", text.str());
+  Json json = {{"config", c.positional[0]},
+               {"config_hash", hex(hash_name(yaml))},
+               {"command_line", quoted_command(c.args)},
+               {"version", build_version()},
+               {"git_commit", build_commit()},
+               {"git_dirty", build_dirty()},
+               {"seed", run.seed},
+               {"threads", run.threads},
+               {"host", host_name()},
+               {"cpu", cpu_model()},
+               {"cores", std::thread::hardware_concurrency()},
+               {"os", os_description()},
+               {"compiler", build_compiler()},
+               {"build_type", build_type()},
+               {"real", sizeof(Real) == 4 ? "float32" : "float64"},
+               {"overrides", c.overrides},
+               {"files", loaded.config.files},
+               {"start_time", utc_now()}};
+  record.write_text("meta.json", json_text(json));
 }
 
 // Copies the config's files (the Lua ones under lua/, the others under config/).
@@ -66,12 +96,32 @@ void copy_files(const RunRecord& record, const LoadedHorde& loaded) {
 void write_run_inputs(const RunRecord& record, const CommandLine& c, const LoadedHorde& loaded, const std::string& yaml,
                       const RunSettings& run) {
   record.set_status("running", "", 0);
-  record.write_text("config.yaml", yaml);
-  std::string overrides;
-  for (const auto& o : c.overrides) overrides += o + "\n";
-  record.write_text("overrides.txt", overrides);
-  copy_files(record, loaded);
-  write_meta(record, c, loaded, yaml, run);
+  try {
+    record.write_text("config.yaml", yaml);
+    std::string overrides;
+    for (const auto& o : c.overrides) overrides += o + "\n";
+    record.write_text("overrides.txt", overrides);
+    copy_files(record, loaded);
+    write_meta(record, c, loaded, yaml, run);
+  } catch (const std::exception& e) {
+    // The folder says why it holds no run (if even that can be written; the error goes on).
+    try {
+      record.set_status("failed", std::string("recording the run's inputs: ") + e.what(), 0);
+    } catch (const std::exception&) {
+    }
+    throw;
+  }
+}
+
+}  // namespace horde
+
+namespace horde {
+
+void finish_meta(const RunRecord& record, const std::string& status) {
+  Json json = read_json_file(record.path("meta.json"));
+  json["end_time"] = utc_now();
+  json["end_status"] = status;
+  record.write_text("meta.json", json_text(json));
 }
 
 }  // namespace horde

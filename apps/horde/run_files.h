@@ -16,6 +16,10 @@ namespace horde {
 void write_run_inputs(const RunRecord& record, const CommandLine& c, const LoadedHorde& loaded, const std::string& yaml,
                       const RunSettings& run);
 
+// meta.json gains end_time (now) and end_status; every end of a run (done, interrupted, failed)
+// calls it. A resumed run's meta.json keeps its first start_time and gets the latest end_time.
+void finish_meta(const RunRecord& record, const std::string& status);
+
 // x in hexadecimal (config hashes).
 std::string hex(std::uint64_t x);
 

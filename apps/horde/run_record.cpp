@@ -1,25 +1,33 @@
 #include "apps/horde/run_record.h"
 
-#include <chrono>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
-#include <ctime>
-#include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/checked_files.h"
 #include "apps/horde/csv_log.h"
-#include "apps/horde/json_writer.h"
+#include "apps/horde/json_file.h"
 #include "core/horde/horde.h"
 
 namespace horde {
 namespace fs = std::filesystem;
 
-std::string utc_timestamp() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H-%M-%SZ", &tm);
+namespace {
+
+std::string this_host() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
   return buf;
+}
+
+}  // namespace
+
+bool RunStatus::abandoned() const {
+  if (status != "running" || pid <= 0 || host != this_host()) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 RunRecord::RunRecord(const std::string& out, const std::string& config_name, const std::string& runs_folder) {
@@ -37,10 +45,17 @@ RunRecord::RunRecord(const std::string& out, const std::string& config_name, con
   if (ec) throw std::runtime_error(folder_.string() + ": cannot create the run folder: " + ec.message());
 }
 
-RunRecord RunRecord::reopen(const std::string& folder) {
+RunRecord RunRecord::reopen(const std::string& folder, bool extending) {
   if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such run folder to resume");
   RunRecord record{fs::path(folder)};
-  if (record.status() == "done") throw std::runtime_error(folder + ": the run is done; there is nothing to resume");
+  const RunStatus status = record.read_status();
+  if (status.status == "done" && !extending)
+    throw std::runtime_error(folder + ": the run is done; there is nothing to resume (to go on longer, resume it with "
+                             "a larger run.steps, run.episodes or environment.games)");
+  if (status.status == "running" && status.host == this_host() && status.pid > 0 && !status.abandoned() &&
+      status.pid != static_cast<std::int64_t>(::getpid()))
+    throw std::runtime_error(folder + ": the run is still running (pid " + std::to_string(status.pid) +
+                             "); stop it before resuming");
   if (!fs::exists(record.checkpoint_file()))
     throw std::runtime_error(folder + ": no checkpoint to resume from (" + record.checkpoint_file().string() +
                              " is missing: the run needs run.checkpoint_every > 0)");
@@ -62,41 +77,44 @@ std::string RunRecord::read_text(const std::string& name) const {
 }
 
 void RunRecord::write_text(const std::string& name, const std::string& text) const {
-  const fs::path target = path(name);
-  const fs::path temp = target.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw std::runtime_error(temp.string() + ": cannot write");
-  }
-  fs::rename(temp, target);
+  write_file_atomically(path(name), text);
 }
 
 void RunRecord::copy_in(const std::string& source, const std::string& name) const {
-  const fs::path target = path(name);
-  std::error_code ec;
-  fs::create_directories(target.parent_path(), ec);
-  fs::copy_file(source, target, fs::copy_options::overwrite_existing, ec);
-  if (ec) throw std::runtime_error(source + ": cannot copy into the run folder: " + ec.message());
+  copy_file_atomically(source, path(name));
 }
 
 void RunRecord::set_status(const std::string& status, const std::string& reason, std::uint64_t steps,
-                           std::int64_t checkpoint_step) const {
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object().field("status", status).field("reason", reason).field("steps", steps);
-  if (checkpoint_step >= 0) json.field("checkpoint_step", static_cast<std::uint64_t>(checkpoint_step));
-  json.end_object();
-  write_text("status.json", text.str());
+                           std::int64_t checkpoint_step, std::int64_t metrics_bytes) const {
+  Json json = {{"status", status}, {"reason", reason}, {"steps", steps}};
+  if (checkpoint_step >= 0) json["checkpoint_step"] = checkpoint_step;
+  if (metrics_bytes >= 0) json["metrics_bytes"] = metrics_bytes;
+  json["pid"] = static_cast<std::int64_t>(::getpid());
+  json["host"] = this_host();
+  json["updated"] = utc_now();
+  write_text("status.json", json_text(json));
 }
 
-std::string RunRecord::status() const {
-  std::ifstream in(path("status.json"));
-  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto key = all.find("\"status\": \"");
-  if (key == std::string::npos) return "";
-  const auto start = key + 11;
-  return all.substr(start, all.find('"', start) - start);
+RunStatus RunRecord::read_status() const { return read_run_status(folder_); }
+
+RunStatus read_run_status(const fs::path& folder) {
+  RunStatus s;
+  const fs::path file = folder / "status.json";
+  if (!fs::exists(file)) return s;
+  const Json json = read_json_file(file);
+  try {
+    s.status = json.at("status").get<std::string>();
+    s.reason = json.value("reason", "");
+    s.steps = json.value("steps", std::uint64_t{0});
+    s.checkpoint_step = json.value("checkpoint_step", std::int64_t{-1});
+    s.metrics_bytes = json.value("metrics_bytes", std::int64_t{-1});
+    s.pid = json.value("pid", std::int64_t{-1});
+    s.host = json.value("host", "");
+    s.updated = json.value("updated", "");
+  } catch (const Json::exception& e) {
+    throw std::runtime_error(file.string() + ": not a run status: " + e.what());
+  }
+  return s;
 }
 
 MetricsWriter::MetricsWriter(const fs::path& file, bool append)
@@ -111,9 +129,12 @@ MetricsWriter::MetricsWriter(const fs::path& file, std::uint64_t bytes) : file_(
   if (!out_) throw std::runtime_error(file.string() + ": cannot write metrics");
 }
 
+void MetricsWriter::check() {
+  if (!out_) throw write_error(file_, errno);
+}
+
 std::uint64_t MetricsWriter::bytes() {
-  out_.flush();
-  if (!out_) throw std::runtime_error(file_.string() + ": cannot write metrics (disk full?)");
+  flush();
   return fs::file_size(file_);
 }
 
@@ -129,6 +150,7 @@ void MetricsWriter::demon_rows(const Horde& horde, const std::vector<std::string
       else if (m == "rupee") row(horde.steps(), name, "rupee", r.rupee);
     }
   }
+  check();
 }
 
 void MetricsWriter::row(std::uint64_t step, const std::string& demon, const char* metric, double value) {

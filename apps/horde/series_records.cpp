@@ -10,6 +10,13 @@ using soccer::GameRecord;
 
 const char* const kGamesHeader = "game,opponent,goals_for,goals_against,goal_difference,result,cycles,striker_changes,decisions\n";
 
+std::string games_row(const GameRecord& g) {
+  std::ostringstream row;
+  row << g.game << ',' << g.opponent << ',' << g.goals_for << ',' << g.goals_against << ',' << g.difference() << ','
+      << g.result() << ',' << g.cycles << ',' << g.striker_changes << ',' << g.decisions;
+  return row.str();
+}
+
 Tally tally(const std::vector<GameRecord>& games, std::size_t begin, std::size_t end) {
   std::vector<soccer::GameResult> results;
   results.reserve(end - begin);
@@ -19,29 +26,30 @@ Tally tally(const std::vector<GameRecord>& games, std::size_t begin, std::size_t
 
 namespace {
 
-void write_tally(JsonWriter& json, const Tally& t) {
-  json.field("games", t.games())
-      .field("wins", t.wins)
-      .field("draws", t.draws)
-      .field("losses", t.losses)
-      .field("mean_goal_difference", t.mean_difference)
-      .field("sd_goal_difference", t.sd_difference)
-      .field("mean_goals_for", t.mean_for)
-      .field("mean_goals_against", t.mean_against);
+void add_tally(Json& json, const Tally& t) {
+  json["games"] = t.games();
+  json["wins"] = t.wins;
+  json["draws"] = t.draws;
+  json["losses"] = t.losses;
+  json["mean_goal_difference"] = t.mean_difference;
+  json["sd_goal_difference"] = t.sd_difference;
+  json["mean_goals_for"] = t.mean_for;
+  json["mean_goals_against"] = t.mean_against;
 }
 
 }  // namespace
 
-void write_series(JsonWriter& json, const std::vector<GameRecord>& games, std::size_t bin) {
-  json.begin_object();
-  write_tally(json, tally(games, 0, games.size()));
-  json.key("bins").begin_array();
+Json series_json(const std::vector<GameRecord>& games, std::size_t bin) {
+  Json json = Json::object();
+  add_tally(json, tally(games, 0, games.size()));
+  Json bins = Json::array();
   for (std::size_t b = 0; b < games.size(); b += bin) {
-    json.begin_object().field("first_game", static_cast<std::uint64_t>(b));
-    write_tally(json, tally(games, b, std::min(games.size(), b + bin)));
-    json.end_object();
+    Json one = {{"first_game", b}};
+    add_tally(one, tally(games, b, std::min(games.size(), b + bin)));
+    bins.push_back(std::move(one));
   }
-  json.end_array().end_object();
+  json["bins"] = std::move(bins);
+  return json;
 }
 
 

@@ -10,10 +10,11 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/horde/console_log.h"
 #include "apps/horde/interrupt.h"
-#include "apps/horde/json_writer.h"
 #include "apps/horde/plots.h"
 #include "apps/horde/run_files.h"
+#include "apps/horde/run_outcome.h"
 #include "apps/horde/series_records.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/state_archive.h"
@@ -42,15 +43,24 @@ class SeriesProgress {
     std::snprintf(buf, sizeof buf, "game %llu/%llu  W/D/L %d/%d/%d  goal difference %+.2f  %.0f s, ETA %.0f s",
                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(games_), t.wins, t.draws,
                   t.losses, t.mean_difference, seconds, eta);
-    std::cerr << (terminal_ ? "\r" : "") << buf << (terminal_ ? "\033[K" : "\n") << std::flush;
+    last_ = buf;
+    if (terminal_) {  // redrawn in place, past std::cerr, so that console.log gets only the final line
+      std::fprintf(stderr, "\r%s\033[K", buf);
+      std::fflush(stderr);
+    } else {
+      std::cerr << buf << std::endl;
+    }
   }
   void finish() {
-    if (enabled_ && terminal_) std::cerr << "\n";
+    if (!enabled_ || !terminal_) return;
+    std::fprintf(stderr, "\n");
+    ConsoleLog::note(last_);
   }
 
  private:
   std::uint64_t games_;
   bool enabled_, terminal_;
+  std::string last_;  // the line drawn last
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -95,55 +105,45 @@ void write_metrics(SeriesSession& s, MetricsWriter& metrics) {
 
 void write_summary(const SeriesSession& s, const std::string& status) {
   const soccer::RoleSeriesConfig& c = s.env.config();
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object().field("status", status).field("team", c.team).field("team_size", c.team_size);
-  json.key("opponents").begin_array();
-  for (const auto& o : c.opponents) json.value(o);
-  json.end_array();
-  json.field("seconds", s.seconds).field("bin_games", s.run.bin_games);
-  json.key("series");
-  write_series(json, s.games, s.run.bin_games);
+  Json json = {{"status", status}, {"team", c.team}, {"team_size", c.team_size}, {"opponents", c.opponents},
+               {"seconds", s.seconds}, {"bin_games", s.run.bin_games}, {"series", series_json(s.games, s.run.bin_games)}};
   if (!s.baseline.empty()) {
-    json.field("baseline_team", s.run.compare_with).key("baseline");
-    write_series(json, s.baseline, s.run.bin_games);
+    json["baseline_team"] = s.run.compare_with;
+    json["baseline"] = series_json(s.baseline, s.run.bin_games);
   }
   if (s.series) {
     const std::size_t demons = s.series->horde(0).model().demons().size();
-    json.field("learning_agents", static_cast<std::uint64_t>(s.series->agents()))
-        .field("demons_per_agent", static_cast<std::uint64_t>(demons));
-    json.key("agents").begin_array();
+    json["learning_agents"] = s.series->agents();
+    json["demons_per_agent"] = demons;
+    Json agents = Json::array();
     for (std::size_t a = 0; a < s.series->agents(); ++a) {
       const Horde& h = s.series->horde(a);
-      json.begin_object()
-          .field("slot", s.series->slot(a))
-          .field("decisions", h.steps())
-          .field("episodes", h.episodes());
-      json.key("demons").begin_array();
+      Json agent = {{"slot", s.series->slot(a)}, {"decisions", h.steps()}, {"episodes", h.episodes()}};
+      Json rows = Json::array();
       std::uint64_t learned = 0;
       for (std::size_t d = 0; d < demons; ++d) {
         const DemonReport& r = h.report(static_cast<Index>(d));
-        json.begin_object()
-            .field("name", h.model().demons()[d].decl.name)
-            .field("prediction", static_cast<double>(r.prediction))
-            .field("td_error", static_cast<double>(r.delta))
-            .field("ude", static_cast<double>(r.ude));
+        Json row = {{"name", h.model().demons()[d].decl.name},
+                    {"prediction", static_cast<double>(r.prediction)},
+                    {"td_error", static_cast<double>(r.delta)},
+                    {"ude", static_cast<double>(r.ude)}};
         if (h.monitors_rupee()) {
           const double peak = s.peak_rupee[a * demons + d];
           const bool done = learned_by_rupee(r.rupee, peak);
           learned += done ? 1 : 0;
-          json.field("rupee", static_cast<double>(r.rupee)).field("peak_rupee", peak).field("learned", done);
+          row["rupee"] = static_cast<double>(r.rupee);
+          row["peak_rupee"] = peak;
+          row["learned"] = done;
         }
-        json.end_object();
+        rows.push_back(std::move(row));
       }
-      json.end_array();
-      if (h.monitors_rupee()) json.field("demons_learned", learned);
-      json.end_object();
+      agent["demons"] = std::move(rows);
+      if (h.monitors_rupee()) agent["demons_learned"] = learned;
+      agents.push_back(std::move(agent));
     }
-    json.end_array();
+    json["agents"] = std::move(agents);
   }
-  json.end_object();
-  s.record.write_text("summary.json", text.str());
+  s.record.write_text("summary.json", json_text(json));
 }
 
 // checkpoint/state.bin: every agent's Horde, then the games played and the files' offsets.
@@ -204,10 +204,13 @@ void plot_learning_curve(const SeriesSession& s) {
 int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baseline_bytes, std::int64_t metrics_bytes) {
   const soccer::RoleSeriesConfig& c = s.env.config();
   const bool resumed = games_bytes >= 0;
-  CsvFile games(s.record.path("games.csv"), kGamesHeader, games_bytes);
-  std::unique_ptr<CsvFile> baseline;
-  if (s.run.compare_with != "none")
-    baseline = std::make_unique<CsvFile>(s.record.path("baseline.csv"), kGamesHeader, baseline_bytes);
+  // A resumed series cuts its tables back to the checkpoint's offsets (a negative offset: new).
+  auto table = [&](const char* name, std::int64_t keep) {
+    return keep >= 0 ? std::make_unique<CsvLog>(s.record.path(name), static_cast<std::uint64_t>(keep))
+                     : std::make_unique<CsvLog>(s.record.path(name), kGamesHeader);
+  };
+  std::unique_ptr<CsvLog> games = table("games.csv", games_bytes), baseline;
+  if (s.run.compare_with != "none") baseline = table("baseline.csv", baseline_bytes);
   std::unique_ptr<MetricsWriter> metrics;
   if (s.series)
     metrics = resumed ? std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), static_cast<std::uint64_t>(metrics_bytes))
@@ -217,11 +220,12 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   std::string status = "done", reason;
   const double before = s.seconds;
   const auto start = std::chrono::steady_clock::now();
+  auto heartbeat = start;  // status.json last written
   auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto checkpoint = [&] {
     std::filesystem::create_directories(s.record.checkpoint_file().parent_path());
     s.seconds = elapsed();
-    std::uint64_t gb = games.bytes(), bb = baseline ? baseline->bytes() : 0, mb = metrics ? metrics->bytes() : 0;
+    std::uint64_t gb = games->bytes(), bb = baseline ? baseline->bytes() : 0, mb = metrics ? metrics->bytes() : 0;
     StateWriter out(s.record.checkpoint_file(), s.config_hash);
     s.series->save(out);
     series_fields(out, s, gb, bb, mb);
@@ -242,38 +246,50 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
       }
       const GameRecord played = s.series ? s.series->play(g) : soccer::play_fixed_game(c, c.team, s.run.seed, g);
       s.games.push_back(played);
-      games.row(played);
+      games->line(games_row(played));
       if (baseline) {
         s.baseline.push_back(soccer::play_fixed_game(c, s.run.compare_with, s.run.seed, g));
-        baseline->row(s.baseline.back());
+        baseline->line(games_row(s.baseline.back()));
       }
-      if (metrics && ((g + 1) % s.run.log_interval == 0 || g + 1 == static_cast<std::uint64_t>(c.games)))
-        write_metrics(s, *metrics);
+      if (metrics && (g + 1) % s.run.log_interval == 0) write_metrics(s, *metrics);
       if (s.series && s.run.checkpoint_every > 0 && (g + 1) % s.run.checkpoint_every == 0) checkpoint();
       progress.update(s.games, g + 1);
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - heartbeat).count() >= s.run.heartbeat_seconds) {
+        heartbeat = std::chrono::steady_clock::now();
+        s.record.set_status("running", "", s.games.size(), s.checkpoint_game,
+                            metrics ? static_cast<std::int64_t>(metrics->bytes()) : -1);
+      }
     }
   } catch (const std::exception& e) {
     status = "failed";
     reason = e.what();
   }
   progress.finish();
-  // The learned weights stay with a finished series (for `horde evaluate`) when it checkpoints.
+  auto attempt = [&](auto&& write) { attempt_write(status, reason, write); };
+
+  // The learned weights stay with a finished series (for `horde evaluate`, and to extend it)
+  // when it checkpoints; the checkpoint comes before the last games' metrics rows, which an
+  // extension drops (a longer series has no row there).
   if (status == "done" && s.series && s.run.checkpoint_every > 0 &&
-      s.checkpoint_game != static_cast<std::int64_t>(s.games.size())) {
-    try {
-      checkpoint();
-    } catch (const std::exception& e) {
-      status = "failed";
-      reason = std::string("the final checkpoint: ") + e.what();
-    }
+      s.checkpoint_game != static_cast<std::int64_t>(s.games.size()))
+    attempt(checkpoint);
+  attempt([&] {
+    if (status == "done" && metrics && !s.games.empty() && s.games.size() % s.run.log_interval != 0)
+      write_metrics(s, *metrics);
+    s.seconds = elapsed();
+    games->flush();
+    if (baseline) baseline->flush();
+    if (metrics) metrics->flush();
+    for (auto& e : s.experience) e->flush();
+  });
+  attempt([&] { finish_meta(s.record, status); });
+  attempt([&] { write_summary(s, status); });
+  try {
+    s.record.set_status(status, reason, s.games.size(), s.checkpoint_game);
+  } catch (const std::exception& e) {
+    status = "failed";
+    reason += std::string("; and the status cannot be recorded: ") + e.what();
   }
-  s.seconds = elapsed();
-  games.bytes();
-  if (baseline) baseline->bytes();
-  if (metrics) metrics->flush();
-  for (auto& e : s.experience) e->flush();
-  write_summary(s, status);
-  s.record.set_status(status, reason, s.games.size(), s.checkpoint_game);
   const Tally all = tally(s.games, 0, s.games.size());
   std::cout << "series " << status << ": " << c.team << " against ";
   for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? "/" : "") << c.opponents[k];
@@ -340,6 +356,7 @@ int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings
   const std::string yaml = print_yaml(loaded.config.spec);
   SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0]), run.runs_folder), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
   write_run_inputs(s.record, c, loaded, yaml, run);
+  const ConsoleLog console(s.record.path("console.log"));
   s.record.write_text("sim.yaml", soccer::sim_params_yaml(env.config().sim));
   s.series = make_series(loaded, run, env);
   if (s.series) s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
@@ -347,32 +364,42 @@ int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings
   return play_series(s, -1, -1, -1);
 }
 
-int resume_role_series(const CommandLine& c, RunRecord record, LoadedHorde& loaded,
+int resume_role_series(const CommandLine& c, RunRecord record, ResumedConfig& config,
                        const soccer::SoccerRolesEnvironment& env) {
-  RunSettings run = loaded.compiled.run;
+  RunSettings run = config.loaded.compiled.run;
   if (c.threads) run.threads = *c.threads;
-  const std::string yaml = record.read_text("config.yaml");
-  SeriesSession s{c, std::move(record), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
-  s.series = make_series(loaded, run, env);
+  SeriesSession s{c, std::move(record), config.loaded, run, env, config.checkpoint_hash, {}, {}, {}, {}, {}, 0, -1, {}, {}};
+  s.series = make_series(config.loaded, run, env);
   if (!s.series) throw std::runtime_error("a fixed-strategy series keeps no checkpoint; run it again");
   s.peak_rupee.assign(s.series->agents() * s.series->horde(0).model().demons().size(), 0);
   // Everything is read and checked before the folder is touched.
   StateReader in(s.record.checkpoint_file(), s.config_hash);
   s.series->load(in);
   std::uint64_t games_bytes = 0, baseline_bytes = 0, metrics_bytes = 0;
-  std::uint64_t played = 0;
-  {
-    // series_fields reads the count into s.games' size.
-    series_fields(in, s, games_bytes, baseline_bytes, metrics_bytes);
-    played = s.games.size();
-  }
+  series_fields(in, s, games_bytes, baseline_bytes, metrics_bytes);  // reads the count into s.games' size
+  const std::uint64_t played = s.games.size();
   in.finish();
+  if (!config.extension.empty() && s.record.status() == "done" && static_cast<std::uint64_t>(env.config().games) <= played)
+    throw UsageError(s.record.folder().string() + ": the series is done after " + std::to_string(played) +
+                     " games; to extend it, give a larger environment.games");
+  record_extension(s.record, config);
+  s.config_hash = hash_name(config.yaml);  // the checkpoints from here on carry the config it goes on with
+  const ConsoleLog console(s.record.path("console.log"));
+  std::vector<std::pair<std::filesystem::path, std::uint64_t>> offsets = {
+      {s.record.path("games.csv"), games_bytes}, {s.record.path("baseline.csv"), baseline_bytes},
+      {s.record.path("metrics.csv"), metrics_bytes}};
+  for (std::size_t k = 0; k < s.experience_bytes.size(); ++k)
+    offsets.emplace_back(experience_file(s, k), s.experience_bytes[k]);
+  if (const std::string dropped = dropped_after_checkpoint(offsets, "game " + std::to_string(played)); !dropped.empty())
+    std::cerr << dropped << "\n";
   open_recordings(s, true);
   s.games = read_games(s.record.path("games.csv"), played);
   if (s.run.compare_with != "none") s.baseline = read_games(s.record.path("baseline.csv"), played);
   s.checkpoint_game = static_cast<std::int64_t>(played);
-  s.record.set_status("running", "resumed after game " + std::to_string(played), played, s.checkpoint_game);
-  if (!c.quiet) std::cerr << "resuming " << s.record.folder().string() << " after game " << played << "\n";
+  const std::string what = config.extension.empty() ? "resumed" : "extended";
+  s.record.set_status("running", what + " after game " + std::to_string(played), played, s.checkpoint_game);
+  if (!c.quiet) std::cerr << (config.extension.empty() ? "resuming " : "extending ") << s.record.folder().string()
+                          << " after game " << played << "\n";
   return play_series(s, static_cast<std::int64_t>(games_bytes), static_cast<std::int64_t>(baseline_bytes),
                      static_cast<std::int64_t>(metrics_bytes));
 }

@@ -8,6 +8,7 @@
 
 #include "apps/horde/command_line.h"
 #include "apps/horde/load_horde.h"
+#include "apps/horde/recorded_config.h"
 #include "apps/horde/run_record.h"
 #include "soccer/soccer_roles.h"
 
@@ -16,8 +17,9 @@ namespace horde {
 // A fresh series run (exit status as commands.h).
 int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings& run,
                     const soccer::SoccerRolesEnvironment& env);
-// Continues the series of `record` from its checkpoint (`loaded` is its recorded config).
-int resume_role_series(const CommandLine& c, RunRecord record, LoadedHorde& loaded,
+// Continues the series of `record` from its checkpoint (`config`: its recorded config, and the
+// extension when environment.games grows).
+int resume_role_series(const CommandLine& c, RunRecord record, ResumedConfig& config,
                        const soccer::SoccerRolesEnvironment& env);
 
 }  // namespace horde

@@ -3,39 +3,18 @@
 #include <chrono>
 #include <ctime>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/horde/checked_files.h"
+#include "apps/horde/json_file.h"
 #include "apps/horde/run_record.h"
 
 namespace horde {
 namespace fs = std::filesystem;
-using nlohmann::json;
+using json = Json;
 
 namespace {
-
-// Replaces `file` atomically with `text`.
-void write_file(const fs::path& file, const std::string& text) {
-  const fs::path temp = file.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw std::runtime_error(temp.string() + ": cannot write");
-  }
-  fs::rename(temp, file);
-}
-
-// A whole JSON file; std::runtime_error naming it when missing or bad.
-json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": missing");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
-  }
-}
 
 // One manifest line.
 json cell_json(const SweepCell& cell, const std::string& base, const fs::path& sweep) {
@@ -79,9 +58,9 @@ void write_sweep(const fs::path& folder, const SweepPlan& plan, const std::vecto
   }
   std::string lines;
   for (const SweepCell& cell : cells) lines += cell_json(cell, base, sweep).dump() + "\n";
-  write_file(folder / "command.txt", command + "\n");
-  write_file(folder / "sweep.json", doc.dump(2) + "\n");
-  write_file(folder / "cells.jsonl", lines);
+  write_file_atomically(folder / "command.txt", command + "\n");
+  write_file_atomically(folder / "sweep.json", doc.dump(2) + "\n");
+  write_file_atomically(folder / "cells.jsonl", lines);
   write_cell_statuses(folder, cells, std::vector<std::string>(cells.size(), "pending"));
 }
 
@@ -134,7 +113,8 @@ bool is_sweep_folder(const fs::path& folder) { return fs::exists(folder / "sweep
 std::string run_folder_status(const fs::path& run_folder) {
   if (!fs::exists(run_folder / "status.json")) return fs::exists(run_folder) ? "failed" : "pending";
   try {
-    return read_json_file(run_folder / "status.json").at("status").get<std::string>();
+    const RunStatus status = read_run_status(run_folder);
+    return status.abandoned() ? "killed" : status.status;
   } catch (const std::exception&) {
     return "failed";
   }
@@ -161,7 +141,7 @@ void write_cell_statuses(const fs::path& folder, const std::vector<SweepCell>& c
   for (std::size_t k = 0; k < cells.size(); ++k)
     doc["cells"].push_back({{"index", cells[k].index}, {"variant", cells[k].variant}, {"seed", cells[k].seed},
                             {"folder", cells[k].folder}, {"status", statuses[k]}});
-  write_file(folder / "status.json", doc.dump(2) + "\n");
+  write_file_atomically(folder / "status.json", doc.dump(2) + "\n");
 }
 
 std::string quoted_command(const std::vector<std::string>& args) {

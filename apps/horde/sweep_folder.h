@@ -57,7 +57,8 @@ std::vector<ManifestCell> read_manifest(const std::filesystem::path& file);
 // True when `folder` holds a sweep (sweep.json).
 bool is_sweep_folder(const std::filesystem::path& folder);
 
-// The status a cell's run folder records: done, failed, running, ... ("pending" with no folder).
+// The status a cell's run folder records: done, failed, running, ... ("pending" with no folder;
+// "killed" for "running" written by a process gone from this host).
 std::string run_folder_status(const std::filesystem::path& run_folder);
 
 // The statuses status.json records, by cell index (empty when it is missing or unreadable).

@@ -1,5 +1,6 @@
 #include "core/horde/experience_log.h"
 
+#include <cerrno>
 #include <array>
 #include <cstring>
 #include <filesystem>
@@ -58,7 +59,7 @@ ExperienceWriter::ExperienceWriter(const std::string& path, const SignalTable& s
 }
 
 std::uint64_t ExperienceWriter::bytes() {
-  out_.flush();
+  flush();
   return static_cast<std::uint64_t>(out_.tellp());
 }
 
@@ -74,7 +75,7 @@ void ExperienceWriter::write_step(StepType type, double reward, double discount,
     put(out_, behaviour_prob);
   }
   ++records_;
-  if (!out_) throw ExperienceFileError(path_ + ": write failed (disk full?)");
+  if (!out_) throw ExperienceFileError(path_ + ": cannot write: " + std::strerror(errno));
 }
 
 void ExperienceWriter::record(const Horde& horde) {
@@ -97,7 +98,10 @@ void ExperienceWriter::record(const Horde& horde) {
   }
 }
 
-void ExperienceWriter::flush() { out_.flush(); }
+void ExperienceWriter::flush() {
+  out_.flush();
+  if (!out_) throw ExperienceFileError(path_ + ": cannot write: " + std::strerror(errno));
+}
 
 ReplayEnvironment::Opened ReplayEnvironment::open(const std::string& path) {
   Opened o{std::ifstream(path, std::ios::binary), {}, {}, 0};

@@ -104,7 +104,7 @@ TEST_F(Resume, InterruptedRunResumesToTheSameResults) {
   EXPECT_NE(status.find("resume with: horde run --resume " + at("stopped").string()), std::string::npos) << status;
   std::smatch m;  // the interrupt wrote its own checkpoint, at the step it stopped
   ASSERT_TRUE(std::regex_search(status, m, std::regex("interrupted \\(SIGINT/SIGTERM\\) at step (\\d+)"))) << status;
-  EXPECT_NE(status.find("\"checkpoint_step\": " + m[1].str() + "\n"), std::string::npos) << status;
+  EXPECT_NE(status.find("\"checkpoint_step\": " + m[1].str() + ",\n"), std::string::npos) << status;
 
   const Result r = run_horde("run --resume " + at("stopped").string() + " --quiet --threads 2");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -157,17 +157,20 @@ TEST_F(Resume, TerminatedSoccerSeriesExits130AndResumes) {
 
 TEST_F(Resume, LuaConfigResumesFromTheRecordedFiles) {
   // A Lua config's config.yaml cannot be read back: the resumed run reloads the recorded Lua
-  // file and overrides and checks that they still resolve to config.yaml. A crash after the
-  // checkpoint at step 1400 is what the copied folder with status "running" stands for.
-  const std::string args = "run.steps=2000 run.checkpoint_every=700 run.log.interval=300";
-  run_through(config("nexting.lua"), args, "straight");
-  EXPECT_NE(read(at("straight") / "status.json").find("\"checkpoint_step\": 1400"), std::string::npos);
-  fs::copy(at("straight"), at("crashed"), fs::copy_options::recursive);
-  write(at("crashed") / "status.json", "{\"status\": \"running\", \"reason\": \"\", \"steps\": 1700}\n");
+  // file and overrides and checks that they still resolve to config.yaml. A run that crashed
+  // after its checkpoint at step 1400 (a finished 1400-step run with status "running") goes on
+  // to 2000 steps, its length extended: the same results as 2000 steps straight.
+  run_through(config("nexting.lua"), "run.steps=2000 run.checkpoint_every=700 run.log.interval=300", "straight");
+  EXPECT_NE(read(at("straight") / "status.json").find("\"checkpoint_step\": 2000"), std::string::npos)
+      << "a finished run keeps its final state";
+  run_through(config("nexting.lua"), "run.steps=1400 run.checkpoint_every=700 run.log.interval=300", "crashed");
+  write(at("crashed") / "status.json", "{\"status\": \"running\", \"reason\": \"\", \"steps\": 1400}\n");
   write(at("crashed") / "summary.json", "");
-  const Result r = run_horde("run --resume " + at("crashed").string() + " --quiet");
+  const Result r = run_horde("run --resume " + at("crashed").string() + " run.steps=2000 --quiet");
   ASSERT_EQ(r.status, 0) << r.out;
   expect_same_results("straight", "crashed");
+  EXPECT_EQ(read(at("crashed") / "overrides.txt"),
+            "run.steps=1400\nrun.checkpoint_every=700\nrun.log.interval=300\nrun.steps=2000\n");
 }
 
 TEST_F(Resume, RecordingAndReplayResume) {
@@ -243,10 +246,10 @@ TEST_F(Resume, BadResumesFailClearlyAndTouchNothing) {
 }
 
 TEST_F(Resume, ResumeTakesNoConfigAndNoOverrides) {
-  Result r = run_horde("run --resume " + at("x").string() + " run.steps=10");
+  Result r = run_horde("run --resume " + at("x").string() + " run.seed=10");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("run --resume DIR: overrides are not allowed (the run continues with the config recorded in "
-                       "DIR), got 'run.steps=10'"),
+  EXPECT_NE(r.out.find("run --resume DIR: the run continues with the config recorded in DIR; the only overrides "
+                       "allowed make it longer (run.steps=N, run.episodes=N, environment.games=N), got 'run.seed=10'"),
             std::string::npos)
       << r.out;
   r = run_horde("run " + config("random_walk.yaml") + " --resume " + at("x").string());

@@ -93,6 +93,7 @@ TEST(CanonicalYaml, ResolvedConfigIsCompleteAndInSchemaOrder) {
             "  record:\n"
             "    folder: runs\n"
             "    trajectory: false\n"
+            "    heartbeat: 10.0\n"
             "  checkpoint_every: 0\n"
             "  compare_with: none\n"
             "  bin_games: 20\n"
