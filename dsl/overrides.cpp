@@ -1,5 +1,6 @@
 #include "dsl/overrides.h"
 
+#include "dsl/did_you_mean.h"
 #include "dsl/yaml_loader.h"
 
 namespace horde {
@@ -157,8 +158,34 @@ class Applier {
   Spec* missing(const Spec& node, const KeyPath& path, const std::string& message) {
     const auto& last = path.segments().back();
     Diagnostic& diagnostic = diagnostics_.error(change_.where, path, message);
-    if (!last.is_index) diagnostic.suggest(last.key, child_names(node));
+    if (last.is_index) return nullptr;
+    if (closest_match(last.key, child_names(node))) {
+      diagnostic.suggest(last.key, child_names(node));
+      return nullptr;
+    }
+    // No near child: perhaps a level was written as part of a name (run.log_interval for
+    // run.log.interval), so what was written from here on is matched against deeper keys.
+    const auto& all = change_.path.segments();
+    std::string rest;
+    for (std::size_t k = path.segments().size() - 1; k < all.size(); ++k)
+      if (!all[k].is_index) rest += (rest.empty() ? "" : ".") + all[k].key;
+    std::vector<std::string> deeper;
+    add_dotted_keys(node, "", 3, deeper);
+    if (auto match = closest_match(rest, deeper)) {
+      const std::string parent = path.parent().str();
+      diagnostic.note("did you mean '" + (parent.empty() ? "" : parent + ".") + *match + "'?");
+    }
     return nullptr;
+  }
+
+  // The dotted paths of the keys below `node` (maps only), down to `depth` levels.
+  static void add_dotted_keys(const Spec& node, const std::string& prefix, int depth, std::vector<std::string>& out) {
+    if (depth == 0 || !node.is_map()) return;
+    for (const std::string& key : node.keys()) {
+      const std::string dotted = prefix.empty() ? key : prefix + "." + key;
+      out.push_back(dotted);
+      if (const Spec* child = node.find(key)) add_dotted_keys(*child, dotted, depth - 1, out);
+    }
   }
 
   Spec* not_a_container(const Spec& node, const KeyPath& path, const std::string& expected) {

@@ -8,6 +8,7 @@
 
 #include "answers/answer_functions.h"
 #include "apps/horde/commands.h"
+#include "apps/horde/sample_evaluation.h"
 #include "apps/horde/load_horde.h"
 #include "core/horde/builders.h"
 #include "dsl/canonical_yaml.h"
@@ -93,6 +94,11 @@ void print_series(const soccer::SoccerRolesEnvironment& env) {
 int check_command(const CommandLine& c) {
   LoadedHorde loaded = load_horde(c.positional[0], c.overrides, true);
   if (!loaded.ok()) return report_errors(loaded);
+  if (loaded.compiled.model) {
+    const auto problems = evaluate_on_sample_state(*loaded.compiled.model, *loaded.compiled.environment);
+    for (const std::string& p : problems) std::cerr << c.positional[0] << ": error: on a sample state: " << p << "\n";
+    if (!problems.empty()) return 2;
+  }
   const Environment& env = *loaded.compiled.environment;
   std::cout << c.positional[0] << ": ok\n";
   std::cout << "environment: " << env.name() << " (" << env.signals().size() << " signals, " << env.num_actions()

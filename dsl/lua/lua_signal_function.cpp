@@ -2,21 +2,46 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "dsl/did_you_mean.h"
 #include "dsl/lua/lua_state.h"
 #include "dsl/lua/protected_call.h"
 
 namespace horde {
 namespace {
 
+// The error for s.name when no signal has that name, with the closest known name when one is
+// near (the names are the keys of upvalue 1; gathered only on this error path). The message is
+// built in an inner scope: lua_error unwinds with longjmp, past C++ destructors.
+int unknown_signal(lua_State* L, const char* name) {
+  {
+    std::vector<std::string> names;
+    lua_pushnil(L);
+    while (lua_next(L, lua_upvalueindex(1)) != 0) {
+      if (lua_type(L, -2) == LUA_TSTRING) names.emplace_back(lua_tostring(L, -2));
+      lua_pop(L, 1);
+    }
+    std::sort(names.begin(), names.end());  // the same suggestion whatever the table's order
+    const auto near = closest_match(name, names);
+    const std::string message =
+        "unknown signal '" + std::string(name) + "'" + (near ? " (did you mean '" + *near + "'?)" : std::string());
+    luaL_where(L, 1);
+    lua_pushstring(L, message.c_str());
+    lua_concat(L, 2);
+  }
+  return lua_error(L);
+}
+
 // __index of the view: upvalue 1 maps names to 0-based slots; the userdata holds the values.
 int view_index(lua_State* L) {
   const double* const* current = static_cast<const double* const*>(lua_touserdata(L, 1));
   if (lua_type(L, 2) != LUA_TSTRING) return luaL_error(L, "signals are read by name (s.name), not by %s", luaL_typename(L, 2));
   lua_pushvalue(L, 2);
-  if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNUMBER)
-    return luaL_error(L, "unknown signal '%s'", lua_tostring(L, 2));
+  if (lua_rawget(L, lua_upvalueindex(1)) != LUA_TNUMBER) return unknown_signal(L, lua_tostring(L, 2));
   const lua_Integer slot = lua_tointeger(L, -1);
   lua_pushnumber(L, (*current)[slot]);
   return 1;

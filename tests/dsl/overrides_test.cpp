@@ -93,6 +93,20 @@ TEST(Overrides, BadPathsSayWhatExists) {
             "7 errors\n");
 }
 
+// A level written as part of a name (templates.fam_learner for templates.fam.learner) is found
+// among the deeper keys of where the path stopped.
+TEST(Overrides, AMissedLevelIsSuggestedAsTheDeeperKey) {
+  Spec spec = sample();
+  EXPECT_EQ(apply(spec, {"templates.fam_learner.alpha=0.2", "templates.fam.learner_alpha=0.2"}),
+            "override #1 `templates.fam_learner.alpha=0.2`: error: templates.fam_learner: no such key to set "
+            "(write '+templates.fam_learner.alpha=...' to add it)\n"
+            "  note: did you mean 'templates.fam.learner.alpha'?\n"
+            "override #2 `templates.fam.learner_alpha=0.2`: error: templates.fam.learner_alpha: no such key to set "
+            "(write '+templates.fam.learner_alpha=...' to add it)\n"
+            "  note: did you mean 'templates.fam.learner.alpha'?\n"
+            "2 errors\n");
+}
+
 TEST(Overrides, MalformedOverridesAreReported) {
   Spec spec = sample();
   EXPECT_EQ(apply(spec, {"run.seed", "~run.seed=1", "a..b=1", "x=[1,"}),
