@@ -434,8 +434,10 @@ bool check_reference(const std::string& name, const std::string& scope, const So
   Diagnostic& diagnostic = context.diagnostics.error(where, path, "unknown " + scope + " '" + name + "'");
   diagnostic.suggest(name, found->second.names);
   if (diagnostic.notes.empty()) {
-    diagnostic.note(found->second.names.empty() ? "no " + scope + "s are declared"
-                                                : "declared " + scope + "s: " + joined(found->second.names));
+    // "policy" -> "policies", "signal" -> "signals"
+    const std::string plural = scope.ends_with('y') ? scope.substr(0, scope.size() - 1) + "ies" : scope + "s";
+    diagnostic.note(found->second.names.empty() ? "no " + plural + " are declared"
+                                                : "declared " + plural + ": " + joined(found->second.names));
   }
   return false;
 }

@@ -10,6 +10,7 @@
 #include "apps/horde/json_file.h"
 #include "core/rng.h"
 #include "dsl/canonical_yaml.h"
+#include "dsl/lua/lua_function.h"
 
 namespace horde {
 
@@ -19,6 +20,23 @@ namespace horde {
 // which must still resolve to exactly config.yaml, with every file unchanged since the run
 // began (the copies in the folder are the reference).
 namespace {
+
+// Every Lua function below `node` that was written `{file: F.lua, function: f}` written again
+// with F.lua named by its copy, lua/F.lua (the copy keeps the file name; see run_files.cpp).
+void point_at_copies(Spec& node) {
+  if (node.is_list()) {
+    for (Spec& item : node.items()) point_at_copies(item);
+  } else if (node.is_map()) {
+    for (Spec::Entry& e : node.entries()) point_at_copies(e.value);
+  } else if (node.is_function() && node.as_function()->form == LuaFunction::Form::file_function) {
+    const std::string copy = "lua/" + std::filesystem::path(node.as_function()->file).filename().string();
+    const std::string name = node.as_function()->name;
+    const SourceLocation where = node.location();
+    node = Spec::map({}, where);
+    node.set("file", Spec::string(copy, where), where);
+    node.set("function", Spec::string(name, where), where);
+  }
+}
 
 // overrides.txt, one override a line.
 std::vector<std::string> recorded_overrides(const RunRecord& record) {
@@ -37,6 +55,12 @@ std::string original_config(const RunRecord& record) {
 }
 
 }  // namespace
+
+std::string recorded_yaml(const Spec& spec) {
+  Spec copy = spec;
+  point_at_copies(copy);
+  return print_yaml(copy);
+}
 
 LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yaml) {
   LoadedHorde loaded = load_horde(record.path("config.yaml").string(), {}, true);
@@ -57,7 +81,7 @@ LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yam
                                  "); cannot resume");
     }
   }
-  if (print_yaml(loaded.config.spec) != yaml)
+  if (recorded_yaml(loaded.config.spec) != yaml)
     throw std::runtime_error(record.path("config.yaml").string() +
                              ": the recorded config no longer resolves to it (was a registry or default changed?); "
                              "cannot resume");
@@ -84,7 +108,7 @@ ResumedConfig load_resumed_config(const RunRecord& record, const std::vector<std
     std::cerr << longer.config.diagnostics.report();
     throw std::runtime_error(record.folder().string() + ": the extension does not apply; cannot resume");
   }
-  r.yaml = print_yaml(longer.config.spec);
+  r.yaml = recorded_yaml(longer.config.spec);
   r.loaded = std::move(longer);
   return r;
 }

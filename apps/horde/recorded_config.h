@@ -12,6 +12,11 @@
 
 namespace horde {
 
+// The config.yaml a run folder records for `spec`: its canonical YAML, with every Lua file a
+// function slot names (`{file: F.lua, function: f}`) pointing at the folder's copy, lua/F.lua,
+// so that the recorded config.yaml runs as is from anywhere. Its hash is the run's config hash.
+std::string recorded_yaml(const Spec& spec);
+
 // Loads and compiles what `record` ran; `yaml` is its config.yaml. std::runtime_error naming
 // the file when the recorded config no longer loads or no longer resolves to `yaml`.
 LoadedHorde load_recorded_config(const RunRecord& record, const std::string& yaml);

@@ -390,7 +390,7 @@ int run_command(const CommandLine& c) {
   if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(loaded.compiled.environment.get()))
     return run_role_series(c, loaded, run, *soccer);
   require_checkpointable(run, *loaded.compiled.environment);
-  const std::string yaml = print_yaml(loaded.config.spec);
+  const std::string yaml = recorded_yaml(loaded.config.spec);
   Session s(RunRecord(c.out, config_name(path), run.runs_folder), std::move(loaded));
   s.run = run;
   s.config_hash = hash_name(yaml);

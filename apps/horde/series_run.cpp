@@ -13,6 +13,7 @@
 #include "apps/horde/console_log.h"
 #include "apps/horde/interrupt.h"
 #include "apps/horde/plots.h"
+#include "apps/horde/recorded_config.h"
 #include "apps/horde/run_files.h"
 #include "apps/horde/run_outcome.h"
 #include "apps/horde/series_records.h"
@@ -353,7 +354,7 @@ int run_role_series(const CommandLine& c, LoadedHorde& loaded, const RunSettings
     std::cerr << c.positional[0] << ": error: " << problem << "\n";
     return 2;
   }
-  const std::string yaml = print_yaml(loaded.config.spec);
+  const std::string yaml = recorded_yaml(loaded.config.spec);
   SeriesSession s{c, RunRecord(c.out, config_name(c.positional[0]), run.runs_folder), loaded, run, env, hash_name(yaml), {}, {}, {}, {}, {}, 0, -1, {}, {}};
   write_run_inputs(s.record, c, loaded, yaml, run);
   const ConsoleLog console(s.record.path("console.log"));

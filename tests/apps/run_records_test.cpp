@@ -181,6 +181,24 @@ TEST_F(RunRecords, ConfigCopyThatCannotBeWrittenLeavesAFailedFolder) {
   EXPECT_TRUE(temp_files(at("copy")).empty());
 }
 
+TEST_F(RunRecords, RecordedConfigWithALuaFileRunsAsIs) {
+  // config.yaml names the folder's copy of the Lua file (lua/cum.lua), so it runs from
+  // anywhere, to the same results; and the run it records resumes as before.
+  std::ofstream(at("cum.lua")) << "function moving_right(s) return s.velocity > 0 and 1 or 0 end\n";
+  std::ofstream(at("cfg.yaml")) << "include: [" << config("mountain_car.yaml") << "]\n"
+                                << "demons:\n"
+                                   "  - name: right\n"
+                                   "    learner: {type: td, alpha: 0.01}\n"
+                                   "    question: {target: explore, gamma: 0.9, r: {file: cum.lua, function: moving_right}}\n"
+                                   "    answer: {behaviour: explore, features: tiles, lambda: 0.5}\n";
+  ASSERT_EQ(run_horde("run " + at("cfg.yaml").string() + " run.steps=600 --quiet --out " + at("first").string()).status, 0);
+  EXPECT_NE(read(at("first") / "config.yaml").find("file: lua/cum.lua"), std::string::npos);
+  const Result r = run_horde("run " + (at("first") / "config.yaml").string() + " --quiet --out " + at("again").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(read(at("first") / "metrics.csv"), read(at("again") / "metrics.csv"));
+  EXPECT_EQ(read(at("first") / "config.yaml"), read(at("again") / "config.yaml"));
+}
+
 // Starts `horde run ARGS` in the background; its pid.
 pid_t start_horde(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {HORDE_BINARY};
