@@ -474,6 +474,7 @@ RunSettings read_run_settings(const Spec& run) {
   s.bin_games = integer(&run, "bin_games", s.bin_games);
   if (const Spec* v = run.find("plot"); v && v->is_bool()) s.plot = v->as_bool();
   if (const Spec* v = run.find("compare_with"); v && v->is_string()) s.compare_with = v->as_string();
+  if (const Spec* means = log ? log->find("means") : nullptr; means && means->is_bool()) s.log_means = means->as_bool();
   if (const Spec* metrics = log ? log->find("metrics") : nullptr; metrics && metrics->is_list())
     for (const auto& m : metrics->items()) s.metrics.push_back(m.as_string());
   if (const Spec* record = run.find("record")) {

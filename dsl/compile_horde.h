@@ -29,6 +29,7 @@ struct RunSettings {
   std::size_t threads = 1;             // learning threads
   std::uint64_t log_interval = 1000;   // steps between metric rows
   std::vector<std::string> metrics;    // prediction, td_error, rupee, ude
+  bool log_means = false;              // also each metric's mean over the log interval
   bool record_trajectory = false;      // write experience.hxp
   std::string runs_folder = "runs";    // where run folders go
   double heartbeat_seconds = 10;       // between two rewrites of status.json while running

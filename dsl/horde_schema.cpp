@@ -53,6 +53,8 @@ Schema run_schema() {
       defaulted("metrics", Schema::list(Schema::string().one_of({"prediction", "td_error", "rupee", "ude"})),
                 strings({"prediction", "td_error", "ude"}),
                 "per-demon metrics to log (rupee is opt-in: two weight-sized vectors per demon)"),
+      defaulted("means", Schema::boolean(), Spec::boolean(false),
+                "also log each metric's mean over the steps since the last log line (<metric>_mean; not soccer_roles)"),
   });
   Schema record = Schema::record({
       defaulted("folder", Schema::string(), Spec::string("runs"), "folder that holds the run folders"),

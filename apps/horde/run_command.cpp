@@ -14,6 +14,7 @@
 #include "apps/horde/console_log.h"
 #include "apps/horde/csv_log.h"
 #include "apps/horde/episode_log.h"
+#include "apps/horde/interval_means.h"
 #include "apps/horde/json_file.h"
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
@@ -58,6 +59,7 @@ struct Session {
   std::unique_ptr<CsvLog> episodes;         // episodes.csv
   std::unique_ptr<CsvLog> timing;           // timing.csv: step,wall_time every log interval
   std::unique_ptr<ConsoleLog> console;      // console.log: a copy of what the run prints
+  IntervalMeans means;                      // run.log.means: the metrics' sums since the last log line
   std::chrono::steady_clock::time_point heartbeat = std::chrono::steady_clock::now();  // status.json last written
 };
 
@@ -138,7 +140,7 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
 // The run's own part of a checkpoint, after the Horde's: totals, episode returns and where
 // the files stood.
 template <class Archive>
-void run_fields(Archive& a, Totals& totals, FileOffsets& files, EpisodeLog& episodes) {
+void run_fields(Archive& a, Totals& totals, FileOffsets& files, EpisodeLog& episodes, IntervalMeans& means) {
   a.section("run");
   a.io(totals.steps);
   a.io(totals.episodes);
@@ -151,6 +153,7 @@ void run_fields(Archive& a, Totals& totals, FileOffsets& files, EpisodeLog& epis
   a.io(files.episodes);
   a.io(files.timing);
   episodes.fields(a);
+  means.fields(a);
 }
 
 // checkpoint/state.bin: the whole Horde, then the run's totals and file offsets. Replaced
@@ -165,7 +168,7 @@ void write_checkpoint(Session& s, double seconds) {
                     s.experience ? s.experience->records() : 0, s.episodes->bytes(), s.timing->bytes()};
   StateWriter out(s.record.checkpoint_file(), s.config_hash);
   s.horde->save(out);
-  run_fields(out, totals, files, *s.episode_log);
+  run_fields(out, totals, files, *s.episode_log, s.means);
   out.commit();
   s.checkpoint_step = static_cast<std::int64_t>(totals.steps);
   s.record.set_status("running", "", totals.steps, s.checkpoint_step);
@@ -191,8 +194,10 @@ void step_once(Session& s, const RunClock& clock) {
   if (horde.episode_ended()) s.totals.episode_lengths.push_back(length);
   for (std::size_t d = 0; d < s.totals.abs_delta_sum.size(); ++d)
     s.totals.abs_delta_sum[d] += std::abs(static_cast<double>(horde.report(static_cast<Index>(d)).delta));
+  if (run.log_means) s.means.add(horde);
   if (horde.steps() % run.log_interval == 0) {
     s.metrics->demon_rows(horde, run.metrics);
+    if (run.log_means) s.means.write_rows(*s.metrics, horde);
     write_timing(*s.timing, horde.steps(), clock());
   }
   if (run.checkpoint_every > 0 && horde.steps() % run.checkpoint_every == 0) write_checkpoint(s, clock());
@@ -225,6 +230,7 @@ void close_records(Session& s, const RunClock& clock, std::string& status, std::
   attempt([&] {
     if (horde.steps() % s.run.log_interval != 0 && horde.steps() > 0) {
       s.metrics->demon_rows(horde, s.run.metrics);
+      if (s.run.log_means) s.means.write_rows(*s.metrics, horde);
       write_timing(*s.timing, horde.steps(), s.totals.seconds);
     }
     s.metrics->flush();
@@ -334,7 +340,8 @@ int resume_run(const CommandLine& c) {
   s.horde->load(in);
   s.episode_log = std::make_unique<EpisodeLog>(s.horde->model());
   FileOffsets files;
-  run_fields(in, s.totals, files, *s.episode_log);
+  if (s.run.log_means) s.means.track(*s.horde, s.run.metrics);
+  run_fields(in, s.totals, files, *s.episode_log, s.means);
   in.finish();
   if (s.totals.abs_delta_sum.size() != s.horde->model().demons().size()) in.fail("the run totals do not match the demons");
   if (!config.extension.empty()) check_extension(s.record, s.run, *s.horde);
@@ -409,6 +416,7 @@ int run_command(const CommandLine& c) {
   s.episodes = std::make_unique<CsvLog>(s.record.path("episodes.csv"), s.episode_log->header());
   s.timing = std::make_unique<CsvLog>(s.record.path("timing.csv"), "step,wall_time\n");
   s.totals.abs_delta_sum.assign(s.horde->model().demons().size(), 0);
+  if (run.log_means) s.means.track(*s.horde, run.metrics);
   return learn(s, c);
 }
 

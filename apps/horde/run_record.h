@@ -82,6 +82,7 @@ class MetricsWriter {
   // its step count; demon names get `prefix` (a series' "agent1.").
   void demon_rows(const Horde& horde, const std::vector<std::string>& wanted, const std::string& prefix = "");
   void flush() { out_.flush(); check(); }
+
   std::uint64_t bytes();  // the file's size with every row so far written (flushes)
 
  private:

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -197,6 +198,44 @@ TEST_F(RunRecords, RecordedConfigWithALuaFileRunsAsIs) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(read(at("first") / "metrics.csv"), read(at("again") / "metrics.csv"));
   EXPECT_EQ(read(at("first") / "config.yaml"), read(at("again") / "config.yaml"));
+}
+
+// The value column of metrics.csv rows for (demon, metric), in order.
+std::vector<double> metric_values(const std::string& csv, const std::string& demon, const std::string& metric) {
+  std::vector<double> out;
+  std::istringstream lines(csv);
+  const std::string key = "," + demon + "," + metric + ",";
+  for (std::string line; std::getline(lines, line);)
+    if (const auto at = line.find(key); at != std::string::npos) out.push_back(std::stod(line.substr(at + key.size())));
+  return out;
+}
+
+TEST_F(RunRecords, IntervalMeansAreTheMeansOfTheStepSamples) {
+  const std::string base = "run " + config("random_walk.yaml") + " run.steps=300 --quiet";
+  ASSERT_EQ(run_horde(base + " run.log.interval=1 --out " + at("every").string()).status, 0);
+  ASSERT_EQ(run_horde(base + " run.log.interval=100 run.log.means=true --out " + at("means").string()).status, 0);
+  const std::vector<double> samples = metric_values(read(at("every") / "metrics.csv"), "v_target", "td_error");
+  const std::vector<double> means = metric_values(read(at("means") / "metrics.csv"), "v_target", "td_error_mean");
+  ASSERT_EQ(samples.size(), 300u);
+  ASSERT_EQ(means.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    double sum = 0;
+    for (std::size_t s = 100 * k; s < 100 * (k + 1); ++s) sum += samples[s];
+    EXPECT_NEAR(means[k], sum / 100, 1e-8) << "interval " << k;
+  }
+  // The samples are logged as before, beside the means.
+  EXPECT_EQ(metric_values(read(at("means") / "metrics.csv"), "v_target", "td_error"),
+            (std::vector<double>{samples[99], samples[199], samples[299]}));
+}
+
+TEST_F(RunRecords, IntervalMeansResumeBitIdentically) {
+  const std::string base = "run " + config("random_walk.yaml") +
+                           " run.log.means=true run.log.interval=700 run.checkpoint_every=1000 --quiet";
+  ASSERT_EQ(run_horde(base + " run.steps=4000 --out " + at("straight").string()).status, 0);
+  ASSERT_EQ(run_horde(base + " run.steps=2500 --out " + at("extended").string()).status, 0);
+  ASSERT_EQ(run_horde("run --resume " + at("extended").string() + " run.steps=4000 --quiet").status, 0);
+  EXPECT_EQ(read(at("straight") / "metrics.csv"), read(at("extended") / "metrics.csv"));
+  EXPECT_NE(read(at("straight") / "metrics.csv").find(",td_error_mean,"), std::string::npos);
 }
 
 // Starts `horde run ARGS` in the background; its pid.

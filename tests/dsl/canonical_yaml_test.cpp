@@ -90,6 +90,7 @@ TEST(CanonicalYaml, ResolvedConfigIsCompleteAndInSchemaOrder) {
             "      - prediction\n"
             "      - td_error\n"
             "      - ude\n"
+            "    means: false\n"
             "  record:\n"
             "    folder: runs\n"
             "    trajectory: false\n"
