@@ -25,6 +25,7 @@
 #include "apps/horde/run_files.h"
 #include "apps/horde/run_outcome.h"
 #include "apps/horde/series_run.h"
+#include "apps/horde/value_error.h"
 #include "core/horde/experience_log.h"
 #include "core/horde/horde.h"
 #include "core/horde/state_archive.h"
@@ -102,8 +103,9 @@ void add_returns(Json& json, const EpisodeLog& log, const std::string& demon) {
   }
 }
 
-void write_summary(const RunRecord& record, const Horde& horde, const Totals& t, const EpisodeLog& episodes,
-                   const std::string& status) {
+void write_summary(const RunRecord& record, const Horde& horde, const Environment& env, const Totals& t,
+                   const EpisodeLog& episodes, const std::string& status) {
+  const auto* known = dynamic_cast<const KnownDynamics*>(&env);  // then the closed-form error too
   Json json = {{"status", status},
                {"steps", t.steps},
                {"episodes", t.episodes},
@@ -130,6 +132,8 @@ void write_summary(const RunRecord& record, const Horde& horde, const Totals& t,
                 {"mean_abs_td_error", t.steps ? t.abs_delta_sum[d] / static_cast<double>(t.steps) : 0.0},
                 {"ude", static_cast<double>(r.ude)}};
     if (horde.monitors_rupee()) row["rupee"] = static_cast<double>(r.rupee);
+    if (known)
+      if (const auto error = value_error(horde, static_cast<Index>(d), *known)) row["value_error"] = *error;
     add_returns(row, episodes, demons[d].decl.name);
     rows.push_back(std::move(row));
   }
@@ -239,7 +243,7 @@ void close_records(Session& s, const RunClock& clock, std::string& status, std::
     if (s.experience) s.experience->flush();
   });
   attempt([&] { finish_meta(s.record, status); });
-  attempt([&] { write_summary(s.record, horde, s.totals, *s.episode_log, status); });
+  attempt([&] { write_summary(s.record, horde, *s.loaded.compiled.environment, s.totals, *s.episode_log, status); });
   try {
     s.record.set_status(status, reason, s.totals.steps, s.checkpoint_step);
   } catch (const std::exception& e) {

@@ -37,12 +37,38 @@ const json* child(const json& node, const std::string& segment) {
   return nullptr;
 }
 
+// In an array of named objects, the element whose name is the longest prefix of `rest` that
+// ends where a segment ends (a name may hold dots: `demons.goal@0.9.rupee`); its name's length
+// in *used. Null when none.
+const json* named_prefix(const json& node, std::string_view rest, std::size_t* used) {
+  const json* best = nullptr;
+  std::size_t best_size = 0;
+  for (const json& item : node) {
+    if (!item.is_object() || !item.contains("name") || !item["name"].is_string()) continue;
+    const std::string& name = item["name"].get_ref<const std::string&>();
+    const bool whole = rest.size() == name.size() || (rest.size() > name.size() && rest[name.size()] == '.');
+    if (whole && rest.starts_with(name) && name.size() > best_size) best = &item, best_size = name.size();
+  }
+  *used = best_size;
+  return best;
+}
+
 }  // namespace
 
 std::optional<double> summary_value(const json& summary, const std::string& path) {
   const json* node = &summary;
   std::size_t start = 0;
   while (node && start <= path.size()) {
+    if (node->is_array()) {  // a name with dots first, then an index, `last` or a plain name
+      std::size_t used = 0;
+      if (const json* named = named_prefix(*node, std::string_view(path).substr(start), &used);
+          named && path.find('.', start) != std::string::npos && path.find('.', start) < start + used) {
+        node = named;
+        if (start + used >= path.size()) break;
+        start += used + 1;
+        continue;
+      }
+    }
     const auto dot = path.find('.', start);
     node = child(*node, path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (dot == std::string::npos) break;

@@ -4,7 +4,9 @@
 # importance-sampled TD), all with step size 0.005 and λ = 0.5; ten seeds, 100 000 steps.
 # (A plain `td` learner is refused here: it is on-policy and v_target's target is not the
 # behaviour.)
-# RUPEE (White 2015) is switched on for every demon. Run it with
+# Compared by the error to the closed-form answer (value_error: RMS over the 7 states of the
+# prediction minus v_π, apps/horde/value_error.h), RUPEE (White 2015, switched on for every
+# demon) and the mean |TD error|. Run it with
 #   horde sweep configs/ablations/random_walk_learners.yaml --jobs 2
 # Report: docs/ABLATIONS.md.
 base: ../examples/random_walk.yaml
@@ -15,5 +17,6 @@ variants:
   off_policy_td: [demons.v_target.learner.alpha_w=0]
 seeds: range(1,11)
 metrics:
+  demons.v_target.value_error: lower
   demons.v_target.rupee: lower
   demons.v_target.mean_abs_td_error: lower

@@ -25,4 +25,17 @@ Environment::Outcome RandomWalk::transition(Index action, Rng& /*rng: the walk i
   return {0.0, 1.0, false};
 }
 
+void RandomWalk::observe_state(std::size_t state, std::span<double> signals) const {
+  signals[0] = static_cast<double>(state + 1);
+}
+
+std::vector<KnownOutcome> RandomWalk::outcomes(std::size_t state, Index action) const {
+  if (action == kLeft) {
+    if (state == 0) return {{1, std::nullopt, options_.left_reward}};
+    return {{1, state - 1, 0}};
+  }
+  if (state + 1 == options_.states) return {{1, std::nullopt, options_.right_reward}};
+  return {{1, state + 1, 0}};
+}
+
 }  // namespace horde

@@ -11,6 +11,7 @@
 #include <cstddef>
 
 #include "core/environments/environment.h"
+#include "core/environments/known_dynamics.h"
 
 namespace horde {
 
@@ -21,7 +22,7 @@ struct RandomWalkOptions {
   double left_reward = 0;  // reward for stepping into the left terminal
 };
 
-class RandomWalk : public Environment {
+class RandomWalk : public Environment, public KnownDynamics {
  public:
   static constexpr Index kLeft = 0;   // action: move one state left
   static constexpr Index kRight = 1;  // action: move one state right
@@ -32,6 +33,11 @@ class RandomWalk : public Environment {
   std::size_t states() const noexcept { return options_.states; }  // non-terminal states
   std::size_t start() const noexcept { return start_; }            // start state, 1..states
   std::size_t state() const noexcept { return state_; }            // current state, 0..states + 1
+
+  // Known dynamics: known state k is chain state k + 1.
+  std::size_t known_states() const noexcept override { return options_.states; }
+  void observe_state(std::size_t state, std::span<double> signals) const override;
+  std::vector<KnownOutcome> outcomes(std::size_t state, Index action) const override;
 
  private:
   void begin_episode(Rng& rng) override;

@@ -27,6 +27,18 @@ TEST(SummaryValue, FollowsKeysNamesAndIndices) {
   EXPECT_FALSE(summary_value(nullptr, "anything"));
 }
 
+// A demon's name may hold dots (a timescale: goal@0.9): the longest name that ends where a
+// segment ends is taken, so neither "goal" nor "goal@0" shadows it.
+TEST(SummaryValue, NamesWithDotsAreFound) {
+  const json run = json::parse(R"({"demons": [{"name": "goal", "rupee": 1}, {"name": "goal@0.9", "rupee": 2},
+    {"name": "goal@0.9.x", "rupee": 3}, {"name": "goal@0", "rupee": 4}]})");
+  EXPECT_EQ(summary_value(run, "demons.goal.rupee"), 1);
+  EXPECT_EQ(summary_value(run, "demons.goal@0.9.rupee"), 2);
+  EXPECT_EQ(summary_value(run, "demons.goal@0.9.x.rupee"), 3);
+  EXPECT_EQ(summary_value(run, "demons.goal@0.rupee"), 4);
+  EXPECT_FALSE(summary_value(run, "demons.goal@0.9"));  // an object, not a number
+}
+
 TEST(DefaultMetrics, DependOnTheRunKind) {
   const auto run = default_metrics(kRun);
   ASSERT_EQ(run.size(), 3u);
