@@ -229,16 +229,24 @@ TEST_F(HordeCli, NextingHordeOfFiveHundredDemons) {
 
 TEST_F(HordeCli, RecordedExperienceReplaysBitIdentically) {
   const Result online = run_horde("run " + config("mountain_car.yaml") +
-                              " run.episodes=20 run.record.trajectory=true --quiet --out " + at("online"));
+                              " run.episodes=20 run.record.trajectory=true run.log.interval=1 --quiet --out " + at("online"));
   ASSERT_EQ(online.status, 0) << online.out;
   ASSERT_TRUE(fs::exists(dir_ / "online/experience.hxp"));
-  // The same demons, learning offline from the recording.
+  // The same demons, learning offline from the recording, recording it again. The recording
+  // ends at an episode's end: its last step is learned, logged and recorded like the others.
   std::ofstream(at("replay.yaml")) << "include: [" << config("mountain_car.yaml") << "]\n"
                                    << "environment: {type: replay, file: " << at("online/experience.hxp") << "}\n"
-                                   << "run: {episodes: 20, steps: 0}\n";
+                                   << "run: {episodes: 20, steps: 0, log: {interval: 1}, record: {trajectory: true}}\n";
   const Result offline = run_horde("run " + at("replay.yaml") + " ~environment.step_limit --quiet --out " + at("offline"));
   ASSERT_EQ(offline.status, 0) << offline.out;
   EXPECT_EQ(demons_of(read(dir_ / "online/summary.json")), demons_of(read(dir_ / "offline/summary.json")));
+  EXPECT_EQ(read(dir_ / "online/metrics.csv"), read(dir_ / "offline/metrics.csv"));
+  EXPECT_EQ(read(dir_ / "online/experience.hxp"), read(dir_ / "offline/experience.hxp"));
+  // Asked for more episodes than were recorded, the replay ends with the recording, every step logged.
+  const Result longer = run_horde("run " + at("replay.yaml") + " ~environment.step_limit run.episodes=30 --quiet --out " +
+                                  at("longer"));
+  ASSERT_EQ(longer.status, 0) << longer.out;
+  EXPECT_EQ(read(dir_ / "online/metrics.csv"), read(dir_ / "longer/metrics.csv"));
 }
 
 // A soccer_roles config is a run like any other: its folder keeps the games, the baseline on
