@@ -480,6 +480,30 @@ void PredictionBank::flush() noexcept {
   }
 }
 
-std::size_t PredictionBank::resident_bytes() const { return v_.resident_bytes() + w_.resident_bytes(); }
+std::size_t PredictionBank::resident_bytes() const {
+  return shares_weights() ? 0 : v_.resident_bytes() + w_.resident_bytes();
+}
+
+// ---- parameter sharing ----
+
+void PredictionBank::share_weights_of(PredictionBank& owner) {
+  if (owner.params_.kind != params_.kind || owner.memory_ != memory_ || owner.stride_ != stride_ ||
+      owner.first_ != first_ || owner.params_.update != params_.update)
+    throw std::invalid_argument("PredictionBank::share_weights_of: the banks differ in kind, memory or columns");
+  v_ = ZeroedArray<Real>::view_of(owner.v_);
+  w_ = ZeroedArray<Real>::view_of(owner.w_);
+}
+
+void PredictionBank::begin_turn() {
+  if (lazy() && gtd() && demons_ > 0) recompute_correlations(0, demons_);
+}
+
+void PredictionBank::end_turn() {
+  if (!lazy()) return;  // eager: nothing is ever pending
+  flush();
+  // Every row is exact now: no update is pending since any step (P_d(h) = 0 for every h).
+  std::fill(pending_v_.begin(), pending_v_.end(), Real(0));
+  std::fill(pending_w_.begin(), pending_w_.end(), Real(0));
+}
 
 }  // namespace horde

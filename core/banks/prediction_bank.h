@@ -110,7 +110,18 @@ class PredictionBank {
   std::span<const Real> last_delta() const noexcept { return delta_; }      // δ_d of the last update
   std::span<const Real> last_prediction() const noexcept { return pred_; }  // v_dᵀφ(S_t) before the last update
   const SharedTrace& trace() const noexcept { return trace_; }
-  std::size_t resident_bytes() const;  // weight memory actually backed by pages
+  std::size_t resident_bytes() const;  // weight memory actually backed by pages (a sharing bank's: 0)
+
+  // Parameter sharing: v and w become owner's (a bank built with the same parameters, else
+  // std::invalid_argument; owner must outlive this bank), this bank keeping its own trace,
+  // pending sums and A_d. Call before the first step. Banks that share take turns:
+  // end_turn() after one applies every update of this bank that is still pending, so that the
+  // shared v̂ and ŵ are the true weights; begin_turn() before one recomputes A_d = Σ ẽ w over
+  // the w the other banks changed. Between the two only this bank may touch the weights.
+  void share_weights_of(PredictionBank& owner);
+  bool shares_weights() const noexcept { return v_.is_view(); }
+  void begin_turn();
+  void end_turn();
   // Checkpoints (bank_state.cpp): weights (only their touched pages), the trace, the lazy
   // scheme's pending sums; load() into a bank built with the same parameters.
   void save(StateWriter& out) const;

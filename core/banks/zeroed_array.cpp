@@ -19,19 +19,20 @@ ZeroedArray<T>::ZeroedArray(std::size_t size) : size_(size) {
 
 template <class T>
 ZeroedArray<T>::~ZeroedArray() {
-  if (data_) munmap(data_, size_ * sizeof(T));
+  if (data_ && owns_) munmap(data_, size_ * sizeof(T));
 }
 
 template <class T>
 ZeroedArray<T>::ZeroedArray(ZeroedArray&& other) noexcept
-    : data_(std::exchange(other.data_, nullptr)), size_(std::exchange(other.size_, 0)) {}
+    : data_(std::exchange(other.data_, nullptr)), size_(std::exchange(other.size_, 0)), owns_(std::exchange(other.owns_, true)) {}
 
 template <class T>
 ZeroedArray<T>& ZeroedArray<T>::operator=(ZeroedArray&& other) noexcept {
   if (this != &other) {
-    if (data_) munmap(data_, size_ * sizeof(T));
+    if (data_ && owns_) munmap(data_, size_ * sizeof(T));
     data_ = std::exchange(other.data_, nullptr);
     size_ = std::exchange(other.size_, 0);
+    owns_ = std::exchange(other.owns_, true);
   }
   return *this;
 }

@@ -2,6 +2,8 @@
 // anonymously (mmap, MAP_NORESERVE), so a 10^6-row weight matrix of 1000 demons reserves
 // 4 GB of address space but only the rows that features ever touch become resident.
 // std::vector would write every element at construction and make all of it resident.
+// A view (view_of) uses another array's memory without owning it: parameter sharing, where
+// several banks update one weight matrix (prediction_bank.h); the owner must outlive it.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +20,15 @@ class ZeroedArray {
   ZeroedArray& operator=(ZeroedArray&& other) noexcept;
   ZeroedArray(const ZeroedArray&) = delete;
   ZeroedArray& operator=(const ZeroedArray&) = delete;
+  // A non-owning array over owner's memory (same data, same size); destroying it unmaps nothing.
+  static ZeroedArray view_of(ZeroedArray& owner) noexcept {
+    ZeroedArray v;
+    v.data_ = owner.data_;
+    v.size_ = owner.size_;
+    v.owns_ = false;
+    return v;
+  }
+  bool is_view() const noexcept { return !owns_; }  // made by view_of
 
   T* data() noexcept { return data_; }
   const T* data() const noexcept { return data_; }
@@ -29,6 +40,7 @@ class ZeroedArray {
  private:
   T* data_ = nullptr;     // mapped memory, or nullptr when empty
   std::size_t size_ = 0;  // elements
+  bool owns_ = true;      // false for a view: the memory is another array's
 };
 
 extern template class ZeroedArray<float>;

@@ -227,6 +227,39 @@ void Horde::set_weights(Index id, const std::vector<double>& init) {
   if (solo.off_pac) solo.off_pac->set_critic_weights(weights);
 }
 
+void Horde::share_weights_of(Horde& owner) {
+  if (&owner.model_ != &model_) throw std::invalid_argument("Horde::share_weights_of: the owner runs another model");
+  if (&owner == this) return;
+  if (started_) throw std::logic_error("Horde::share_weights_of after begin(): call it before the first step");
+  for (std::size_t b = 0; b < banks_.size(); ++b) banks_[b]->share_weights_of(*owner.banks_[b]);
+  for (std::size_t s = 0; s < solos_.size(); ++s) {
+    Solo& mine = *solos_[s];
+    const Solo& theirs = *owner.solos_[s];
+    if (mine.gq) mine.gq->share_weights_of(*theirs.gq);
+    if (mine.greedy) mine.greedy->share_weights_of(*theirs.greedy);
+    if (mine.off_pac) mine.off_pac->share_weights_of(*theirs.off_pac);
+  }
+  shares_weights_ = true;
+}
+
+void Horde::begin_turn() {
+  for (auto& b : banks_) b->begin_turn();
+  for (auto& s : solos_) {
+    if (s->gq) s->gq->begin_turn();
+    if (s->greedy) s->greedy->begin_turn();
+    if (s->off_pac) s->off_pac->begin_turn();
+  }
+}
+
+void Horde::end_turn() {
+  for (auto& b : banks_) b->end_turn();
+  for (auto& s : solos_) {
+    if (s->gq) s->gq->end_turn();
+    if (s->greedy) s->greedy->end_turn();
+    if (s->off_pac) s->off_pac->end_turn();
+  }
+}
+
 std::span<const Real> Horde::policy(Index p) const noexcept {
   return {probs_.data() + static_cast<std::size_t>(p) * model_.actions(), model_.actions()};
 }

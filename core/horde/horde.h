@@ -72,6 +72,19 @@ class Horde {
   // random draw and S_t, A_t untouched. For evaluating a learned policy on held-out games.
   Index most_likely_action(const TimeStep& ts);
   bool in_episode() const noexcept { return started_ && !episode_ended_; }  // step(ts) may be called
+
+  // Parameter sharing (several agents, one set of weights; soccer/role_series.h): every demon
+  // of this Horde learns into owner's weights for the same demon (θ, w, an actor's u, the
+  // banks' rows), while this Horde keeps its own traces, monitors, signals and random stream.
+  // owner: a Horde of the same model that outlives this one (std::invalid_argument if not of
+  // the same model). Call right after construction, before begin(). The Hordes that share then
+  // take turns, one at a time: begin_turn() before a turn (the sums a learner keeps over its
+  // weights, such as eᵀw, recomputed from what the others changed), then begin() or step(ts),
+  // then end_turn() (every update still pending applied, so the next one reads exact weights).
+  void share_weights_of(Horde& owner);
+  bool shares_weights() const noexcept { return shares_weights_; }  // share_weights_of was called
+  void begin_turn();
+  void end_turn();
   bool driven_externally() const noexcept { return env_ == nullptr; }      // built without an environment
 
   std::uint64_t steps() const noexcept { return steps_; }        // transitions so far
@@ -157,6 +170,7 @@ class Horde {
   bool episode_ended_ = false;
   bool started_ = false;
   bool needs_next_policies_ = false;  // a GQ demon needs π(·|S_{t+1}) before the update
+  bool shares_weights_ = false;       // the weights are another Horde's (share_weights_of)
 };
 
 // Thrown when a demon's prediction or δ becomes NaN or infinite.

@@ -59,6 +59,13 @@ class GreedyGQ {
   std::span<const Real> correction_weights() const { return tw_.w_span(); }  // w (likewise)
   void set_weights(std::span<const Real> theta);                             // θ = theta (size memory())
   const LazyTrace& trace() const noexcept { return tw_.trace(); }            // e after the last update
+  // Parameter sharing (traced_weights.h): the weights become owner's (a learner built with the
+  // same parameters, else std::invalid_argument); this one keeps its own trace. Learners that
+  // share take turns: begin_turn() before one (sums over w recomputed from the weights the
+  // others changed), end_turn() after (nothing of it left pending).
+  void share_weights_of(const GreedyGQ& owner) { tw_.share_weights_of(owner.tw_); }
+  void begin_turn() { tw_.recompute_sums(); }
+  void end_turn() { tw_.flush_all(); }
   const GreedyGQParams& params() const noexcept { return params_; }
 
  private:

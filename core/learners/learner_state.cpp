@@ -59,8 +59,8 @@ void LazyTrace::load(StateReader& in) {
 template <class Self, class Archive>
 void TracedWeights::fields(Self& self, Archive& a) {
   a.section("traced weights");
-  a.sparse(self.theta_);
-  a.sparse(self.w_);
+  a.sparse(self.theta_.values());
+  a.sparse(self.w_.values());
   a.object(self.e_);
   a.io(self.e_dot_w_);
   a.io(self.stored_squares_);

@@ -135,6 +135,23 @@ void OffPAC::actor_step(const SparseVector& psi, Index action, Real delta, const
   actor_.flush_all();
 }
 
+void OffPAC::share_weights_of(const OffPAC& owner) {
+  critic_.share_weights_of(owner.critic_);
+  actor_.share_weights_of(owner.actor_);
+  cached_.valid = false;
+}
+
+void OffPAC::begin_turn() {
+  critic_.recompute_sums();
+  actor_.recompute_sums();
+  cached_.valid = false;
+}
+
+void OffPAC::end_turn() {
+  critic_.flush_all();
+  actor_.flush_all();
+}
+
 void OffPAC::set_actor_weights(std::span<const Real> u) {
   require_size("OffPAC::set_actor_weights", "actor weights", u.size(), actor_.memory());
   cached_.valid = false;

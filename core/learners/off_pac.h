@@ -72,6 +72,13 @@ class OffPAC {
   const LazyTrace& critic_trace() const noexcept { return critic_.trace(); }     // eᵛ after the last update
   const LazyTrace& actor_trace() const noexcept { return actor_.trace(); }       // eᵘ after the last update
   const OffPACParams& params() const noexcept { return params_; }
+  // Parameter sharing (traced_weights.h): v, w and u become owner's (a learner built with the
+  // same parameters, else std::invalid_argument); this one keeps its own trace. Learners that
+  // share take turns: begin_turn() before one (sums over w recomputed from the weights the
+  // others changed), end_turn() after (nothing of it left pending).
+  void share_weights_of(const OffPAC& owner);
+  void begin_turn();  // also forgets the cached preferences: u may have changed
+  void end_turn();
 
  private:
   Real actor_decay(const Transition& t) const noexcept;  // d of the actor trace for this step

@@ -1,6 +1,7 @@
 #include "core/learners/traced_weights.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/learners/checks.h"
 
@@ -8,8 +9,8 @@ namespace horde {
 
 TracedWeights::TracedWeights(std::size_t memory, Real alpha_theta, Real alpha_w, bool with_correction,
                              const TraceParams& trace)
-    : theta_(memory, Real(0)),
-      w_(with_correction ? memory : 0, Real(0)),
+    : theta_(memory),
+      w_(with_correction ? memory : 0),
       e_(memory, trace),
       alpha_theta_(alpha_theta),
       alpha_w_(with_correction ? alpha_w : Real(0)),
@@ -52,6 +53,13 @@ std::span<const Real> TracedWeights::w_span() const {
   Listener l = listener();
   e_.flush_all(l);
   return w_;
+}
+
+void TracedWeights::share_weights_of(const TracedWeights& owner) {
+  if (owner.with_correction_ != with_correction_)
+    throw std::invalid_argument("TracedWeights::share_weights_of: one has a correction vector w, the other not");
+  theta_.share(owner.theta_);  // checks the sizes
+  if (with_correction_) w_.share(owner.w_);
 }
 
 void TracedWeights::set_theta(std::span<const Real> theta) {

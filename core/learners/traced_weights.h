@@ -18,6 +18,7 @@
 
 #include "core/learners/lazy_trace.h"
 #include "core/learners/trace_params.h"
+#include "core/learners/weight_array.h"
 #include "core/prefetch.h"
 #include "core/real.h"
 #include "core/sparse_vector.h"
@@ -101,6 +102,15 @@ class TracedWeights {
   const LazyTrace& trace() const noexcept { return e_; }
   std::size_t memory() const noexcept { return theta_.size(); }
 
+  // Parameter sharing (weight_array.h): θ and w become owner's (same memory and correction,
+  // else std::invalid_argument); this object keeps its own trace, E and Q. Call before the
+  // first step. Several objects may then take turns on the weights: after a turn, flush_all()
+  // (nothing of it stays pending); before one, recompute_sums() (E = eᵀw over the w the others
+  // changed). Between two such calls only one object may touch the weights.
+  void share_weights_of(const TracedWeights& owner);
+  bool shares_weights_with(const TracedWeights& other) const noexcept { return theta_.same_storage(other.theta_); }
+  void recompute_sums() { refresh(); }  // every pending update applied; E and Q exact from the weights as they are
+
  private:
   friend class HeldFeatures;  // keeps the entries of φ out of the per-step bookkeeping (GTD(λ))
 
@@ -168,8 +178,8 @@ class TracedWeights {
   // learner stay correct.
   Listener listener() const noexcept { return Listener{const_cast<TracedWeights*>(this)}; }
 
-  mutable std::vector<Real> theta_;  // θ, lagging the truth by the pending updates (mutable: flushing is logically const)
-  mutable std::vector<Real> w_;      // w (empty without correction)
+  mutable WeightArray theta_;  // θ, lagging the truth by the pending updates (mutable: flushing is logically const)
+  mutable WeightArray w_;      // w (empty without correction)
   mutable LazyTrace e_;
   double alpha_theta_;
   double alpha_w_;

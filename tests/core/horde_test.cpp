@@ -1,6 +1,7 @@
 // The Horde runtime: a compiled model stepped on an environment. Demons learned through the
 // runtime's banks must match reference learners fed the same stream by hand; results must not
-// depend on the thread count; bad blueprints must be rejected with every problem listed.
+// depend on the thread count; bad blueprints must be rejected with every problem listed;
+// Hordes that share weights (parameter sharing) see each other's updates exactly.
 #include "tests/core/blueprint_helpers.h"
 #include "core/horde/horde.h"
 
@@ -8,12 +9,15 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "core/environments/mountain_car.h"
 #include "core/environments/random_walk.h"
 #include "core/learners/gq_lambda.h"
 #include "core/learners/gtd_lambda.h"
 #include "core/learners/td_lambda.h"
+#include "tests/core/reference_gtd.h"
 
 namespace horde {
 namespace {
@@ -309,6 +313,147 @@ TEST(Horde, InitialValueStartsEveryPredictionThere) {
   } catch (const ModelErrors& e) {
     EXPECT_NE(std::string(e.what()).find("give initial_weights or initial_value, not both"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace horde
+
+namespace horde {
+namespace {
+
+// A time step of the random walk at `state` (the first of an episode when first).
+TimeStep walk_step(const std::vector<double>& observation, StepType type, double reward = 0) {
+  TimeStep ts;
+  ts.observation = observation;
+  ts.type = type;
+  ts.reward = reward;
+  ts.discount = type == StepType::last ? 0 : 1;
+  return ts;
+}
+
+// One turn of a Horde that shares weights: begin_turn, the step, end_turn.
+void turn(Horde& h, const TimeStep& ts) {
+  h.begin_turn();
+  if (ts.first()) {
+    h.begin(ts);
+  } else {
+    h.step(ts);
+  }
+  h.end_turn();
+}
+
+// Parameter sharing, by hand: two agents in state 3, each rewarded 1 for staying there. TD(λ)
+// with one-hot features and α = 0.05: agent A's δ = 1 moves v_3 from 0 to 0.05; agent B, whose
+// turn follows in the same decision point, predicts v_3 = 0.05 (A's update), its δ is
+// 1 + 0.05 − 0.05 = 1, and v_3 becomes 0.1 for both. Independent agents each see only their
+// own update: B predicts 0, and each ends with v_3 = 0.05.
+TEST(Horde, SharedWeightsShowEachAgentTheUpdatesOfTheOthers) {
+  RandomWalk env;
+  HordeModel model(random_walk_blueprint(), env.signals(), env.num_actions());
+  const Index td = model.find_demon("td_half");
+  const std::vector<double> in_three = {3};
+  const TimeStep first = walk_step(in_three, StepType::first), stay = walk_step(in_three, StepType::mid, 1);
+  for (bool sharing : {true, false}) {
+    Horde a(model, 1, 1), b(model, 2, 1);
+    if (sharing) b.share_weights_of(a);
+    EXPECT_EQ(b.shares_weights(), sharing);
+    turn(a, first);
+    turn(b, first);
+    turn(a, stay);
+    turn(b, stay);
+    EXPECT_EQ(a.report(td).prediction, Real(0));
+    EXPECT_NEAR(a.report(td).delta, 1, 1e-6);
+    EXPECT_NEAR(b.report(td).prediction, sharing ? 0.05 : 0, 1e-7) << "sharing " << sharing;
+    EXPECT_NEAR(b.report(td).delta, 1, 1e-6);
+    EXPECT_NEAR(a.weight(td, 3), sharing ? 0.1 : 0.05, 1e-7) << "sharing " << sharing;
+    EXPECT_NEAR(b.weight(td, 3), sharing ? 0.1 : 0.05, 1e-7) << "sharing " << sharing;
+  }
+  Horde a(model, 1, 1), owner(model, 3, 1);
+  HordeModel other(random_walk_blueprint(), env.signals(), env.num_actions());
+  Horde stranger(other, 4, 1);
+  EXPECT_THROW(stranger.share_weights_of(a), std::invalid_argument);  // another model
+  a.begin(first);
+  EXPECT_THROW(a.share_weights_of(owner), std::logic_error);  // after the first step
+}
+
+// Parameter sharing is exact over many steps: two agents walking their own random walks take
+// turns on one set of weights, and every GTD(λ) demon's weights follow a plain reference
+// (dense shared v and w, each agent its own eager trace: tests/core/reference_gtd.h) to
+// rounding, through episode ends, while the banks keep their updates lazily in between.
+TEST(Horde, SharedWeightsFollowASequentialReference) {
+  RandomWalk env_a, env_b;
+  HordeModel model(random_walk_blueprint(), env_a.signals(), env_a.num_actions());
+  Horde a(model, 1, 1), b(model, 2, 1);
+  b.share_weights_of(a);
+  struct Agent {
+    Horde& horde;
+    RandomWalk& env;
+    std::uint64_t seed;
+  };
+  std::vector<Agent> agents = {{a, env_a, 11}, {b, env_b, 12}};
+  const std::vector<std::string> names = {"gtd_half", "gtd_nine", "gtd_nine_b"};
+  const double lambdas[] = {0.5, 0.9, 0.9}, alphas[] = {0.05, 0.03, 0.02};
+  std::vector<test::Dense> v(3, test::Dense(7, 0)), w(3, test::Dense(7, 0));  // the shared weights
+  std::vector<std::vector<test::ReferenceGTD>> reference(2);                   // per agent, per demon
+  for (auto& per_agent : reference)
+    for (std::size_t d = 0; d < 3; ++d) {
+      GTDLambdaParams p;
+      p.memory = 7;
+      p.alpha_v = static_cast<Real>(alphas[d]);
+      p.alpha_w = Real(0.01);
+      p.trace = TraceParams{1000, 0, TraceKind::accumulating};
+      per_agent.emplace_back(p);
+    }
+  std::vector<double> state(2, 0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const TimeStep& ts = agents[k].env.reset(agents[k].seed);
+    state[k] = ts.observation[0];
+    turn(agents[k].horde, ts);
+  }
+  const Real target[] = {0.3, 0.7};
+  std::uint64_t episodes = 0;
+  for (int round = 0; round < 400; ++round)
+    for (std::size_t k = 0; k < 2; ++k) {
+      Agent& ag = agents[k];
+      const Index action = ag.horde.action();
+      const TimeStep& ts = ag.env.step(action);
+      SparseVector phi(1), phi_next(1);
+      phi.push(static_cast<Index>(state[k]), 1);
+      phi_next.push(static_cast<Index>(ts.observation[0]), 1);
+      Transition t;
+      t.rho = target[action] / Real(0.5);
+      t.interest = 1;
+      t.gamma = 1;
+      t.reward = static_cast<Real>(ts.reward);
+      t.gamma_next = ts.last() ? 0 : 1;
+      for (std::size_t d = 0; d < 3; ++d) {
+        t.lambda = t.lambda_next = static_cast<Real>(lambdas[d]);
+        test::ReferenceGTD& r = reference[k][d];
+        std::swap(r.v, v[d]);  // the agent's turn on the shared weights
+        std::swap(r.w, w[d]);
+        r.update(phi, phi_next, t);
+        std::swap(r.v, v[d]);
+        std::swap(r.w, w[d]);
+      }
+      turn(ag.horde, ts);
+      state[k] = ts.observation[0];
+      if (ts.last()) {
+        ++episodes;
+        const TimeStep& again = ag.env.reset();
+        state[k] = again.observation[0];
+        for (auto& r : reference[k]) r.e.clear();
+        turn(ag.horde, again);
+      }
+      for (std::size_t d = 0; d < 3; ++d) {
+        const Index id = model.find_demon(names[d]);
+        for (std::size_t i = 0; i < 7; ++i) {
+          ASSERT_NEAR(a.weight(id, i), v[d][i], 1e-4 * (1 + std::abs(v[d][i]))) << names[d] << " round " << round;
+          ASSERT_EQ(a.weight(id, i), b.weight(id, i));
+        }
+      }
+    }
+  EXPECT_GT(episodes, 20u);
+  EXPECT_GT(std::abs(v[0][3]), 0.01);  // the weights moved: the comparison is not of zeros
 }
 
 }  // namespace
