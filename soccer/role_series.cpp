@@ -49,13 +49,17 @@ RoleSeries::RoleSeries(const SoccerRolesEnvironment& env, const HordeModel& mode
   for (std::size_t k = 0; k < agents; ++k) {
     const std::uint64_t agent_seed = Rng::stream(seed, "agent", k + 1).next_u64();
     hordes_.push_back(std::make_unique<Horde>(model, agent_seed, 1));
+    // At once, so that no two agents' own weights are resident together.
+    if (c.parameter_sharing && k > 0) hordes_.back()->share_weights_of(*hordes_.front());
   }
   observations_.assign(agents, std::vector<double>(env.signals().size(), 0));
   steps_.assign(agents, TimeStep{});
   deciding_.reserve(agents);
 }
 
-RoleSeries::~RoleSeries() = default;
+RoleSeries::~RoleSeries() {
+  while (!hordes_.empty()) hordes_.pop_back();  // the owner of shared weights last
+}
 
 void RoleSeries::observe(const AgentStep& a, std::uint64_t game, std::vector<double>& out) const {
   std::copy(a.state.begin(), a.state.begin() + a.variable_count, out.begin());
@@ -69,6 +73,17 @@ void RoleSeries::observe(const AgentStep& a, std::uint64_t game, std::vector<dou
   set(AgentSignal::became_striker, a.pseudo_terminal ? 1 : 0);
   set(AgentSignal::slot, a.slot);
   set(AgentSignal::game, static_cast<double>(game));
+}
+
+void RoleSeries::learn(const AgentStep& a) {
+  const std::size_t k = static_cast<std::size_t>(a.slot - 1);
+  Horde& h = *hordes_[k];
+  if (a.has_previous) {
+    if (!h.in_episode()) throw std::logic_error("RoleSeries: a closed decision the agent's Horde did not open");
+    h.step(steps_[k]);
+  } else {
+    h.begin(steps_[k]);
+  }
 }
 
 GameRecord RoleSeries::play(std::uint64_t index) { return play(index, true); }
@@ -115,17 +130,16 @@ GameRecord RoleSeries::play(std::uint64_t index, bool learning) {
       }
       continue;
     }
-    pool_.run(deciding_.size(), [&](std::size_t i) {
-      const AgentStep& a = *deciding_[i];
-      const std::size_t k = static_cast<std::size_t>(a.slot - 1);
-      Horde& h = *hordes_[k];
-      if (a.has_previous) {
-        if (!h.in_episode()) throw std::logic_error("RoleSeries: a closed decision the agent's Horde did not open");
-        h.step(steps_[k]);
-      } else {
-        h.begin(steps_[k]);
+    if (c.parameter_sharing) {
+      for (const AgentStep* a : deciding_) {  // in slot order, one at a time (see role_series.h)
+        Horde& h = *hordes_[static_cast<std::size_t>(a->slot - 1)];
+        h.begin_turn();
+        learn(*a);
+        h.end_turn();
       }
-    });
+    } else {
+      pool_.run(deciding_.size(), [&](std::size_t i) { learn(*deciding_[i]); });
+    }
     if (learned_)
       for (const AgentStep* a : deciding_) {
         const std::size_t k = static_cast<std::size_t>(a->slot - 1);

@@ -11,6 +11,20 @@
 // closes it as a cut (last step, discount kept). Weights persist across the games of a
 // series; traces restart with each game's first decision. Agents learn in parallel; results
 // do not depend on the thread count.
+//
+// Parameter sharing (`environment.parameter_sharing: true`; the paper's agents learn
+// independently, the default): every agent's Horde learns into ONE set of weights (the first
+// agent's: θ, w, an actor's u, the prediction banks' rows; Horde::share_weights_of), while
+// each keeps its own traces (with their sums such as eᵀw), monitors, behaviour stream and
+// last features. The updates are exact and sequential: at a decision point the deciding
+// agents take their turns one after the other in slot order (whatever the thread count); a
+// turn starts by recomputing what the agent keeps over the weights (Horde::begin_turn: eᵀw
+// over the w the others changed) and ends by applying every update still pending in its lazy
+// trace (Horde::end_turn, O(|e|) per learner, small beside 100 simulator cycles), so that the
+// next agent reads exact weights, including this agent's update of the same decision point.
+// An agent's next action is chosen in its turn, after its own update and before the later
+// agents'. A checkpoint holds the shared weights with every agent's state (written by each
+// agent; they are the same values, and loading them again is harmless).
 #pragma once
 
 #include <cstdint>
@@ -80,6 +94,7 @@ class RoleSeries {
 
  private:
   void observe(const AgentStep& step, std::uint64_t game, std::vector<double>& out) const;
+  void learn(const AgentStep& step);  // the agent's Horde begins or steps on its time step
   GameRecord play(std::uint64_t index, bool learning);
 
   const SoccerRolesEnvironment& env_;
@@ -87,7 +102,7 @@ class RoleSeries {
   std::uint64_t seed_;
   ThreadPool pool_;
   RoleEnvironment game_;
-  std::vector<std::unique_ptr<Horde>> hordes_;
+  std::vector<std::unique_ptr<Horde>> hordes_;  // per learning agent; with sharing, hordes_[0] owns the weights
   std::vector<std::vector<double>> observations_;  // per agent, the signals of its time step
   std::vector<TimeStep> steps_;                    // per agent at this decision point
   std::vector<const AgentStep*> deciding_;         // the agents reported at this point

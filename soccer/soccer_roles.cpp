@@ -109,6 +109,7 @@ RoleSeriesConfig config_from(const Params& p) {
   c.opponents = p.names("opponents");
   c.games = static_cast<int>(p.integer("games"));
   c.team = p.text("team");
+  c.parameter_sharing = p.boolean("parameter_sharing");
   c.variables.n_start = static_cast<int>(p.integer("state_variables.n_start"));
   const auto n_end = p.integer("state_variables.n_end"), m_max = p.integer("state_variables.m_max");
   c.variables.n_end = n_end == 0 ? c.team_size : static_cast<int>(n_end);
@@ -135,6 +136,10 @@ TypeEntry<EnvironmentBuilder> soccer_roles_entry() {
            bounded(integer_param("games", "games in the series", 200), 1, 1000000),
            text_param("team", "our role assignment: learner (the demons) or a fixed strategy", teams, "learner"),
            variables,
+           boolean_param("parameter_sharing",
+                         "the learning agents update one set of weights, each with its own traces, taking turns in "
+                         "slot order (false: independent learners, each with its own weights, as in the paper)",
+                         false),
            sim_param()},
           [](const Params& p) -> std::unique_ptr<Environment> {
             return std::make_unique<SoccerRolesEnvironment>(config_from(p));

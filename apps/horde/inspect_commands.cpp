@@ -84,7 +84,9 @@ void print_series(const soccer::SoccerRolesEnvironment& env) {
   for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? ", " : "") << c.opponents[k];
   if (c.opponents.size() > 1) std::cout << " (round robin by game)";
   std::cout << "; " << env.state_variables() << " state variables";
-  if (c.learning()) std::cout << "; " << c.team_size - 1 << " learning agents, each its own Horde of the demons below";
+  if (c.learning())
+    std::cout << "; " << c.team_size - 1 << " learning agents, each its own Horde of the demons below"
+              << (c.parameter_sharing ? ", all updating one set of weights (parameter sharing)" : "");
   std::cout << "\n";
 }
 
@@ -146,7 +148,10 @@ int check_command(const CommandLine& c) {
   std::cout << "weight memory: " << megabytes(bytes) << " reserved";
   if (soccer) {
     const int agents = soccer->config().team_size - 1;
-    std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";
+    if (soccer->config().parameter_sharing)
+      std::cout << ", one set shared by the " << agents << " learning agents (parameter sharing)";
+    else
+      std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";
   }
   std::cout << "\n";
   return 0;

@@ -3,10 +3,12 @@
 // episode rules (goals terminal for exactly the open intervals, becoming striker a
 // pseudo-termination, the game's end a cut), weights persist across games, results do not
 // depend on the thread count, a checkpoint continues bit-identically, a short series beats
-// the weakest opponent, and bad soccer configs get located errors.
+// the weakest opponent, and bad soccer configs get located errors. With parameter sharing
+// the agents read one set of weights, whatever the thread count and through a checkpoint.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -192,14 +194,13 @@ class RoleSeriesFiles : public testing::TempFolderTest {
 
 // A checkpoint at a game boundary, loaded into a new series, continues exactly as the
 // uninterrupted series does (the games are seeded by index).
-TEST_F(RoleSeriesFiles, ACheckpointContinuesBitIdentically) {
-  const SoccerConfig c("greedy_gq_3v3.yaml");
+void expect_checkpoint_continues(const SoccerConfig& c, const std::filesystem::path& dir) {
   auto whole = c.series();
   std::vector<GameRecord> games;
   for (std::uint64_t g = 0; g < 3; ++g) games.push_back(whole->play(g));
   auto first = c.series();
   EXPECT_TRUE(same_games(first->play(0), games[0]));
-  const auto file = dir_ / "state.bin";
+  const auto file = dir / "state.bin";
   {
     StateWriter out(file, 42);
     first->save(out);
@@ -212,6 +213,71 @@ TEST_F(RoleSeriesFiles, ACheckpointContinuesBitIdentically) {
   EXPECT_TRUE(same_games(resumed->play(1), games[1]));
   EXPECT_TRUE(same_games(resumed->play(2), games[2]));
   expect_same_learning(*whole, *resumed);
+}
+
+TEST_F(RoleSeriesFiles, ACheckpointContinuesBitIdentically) {
+  expect_checkpoint_continues(SoccerConfig("greedy_gq_3v3.yaml"), dir_);
+}
+
+// ---- parameter sharing (environment.parameter_sharing: true) ----
+
+const std::vector<std::string> kSharing = {"environment.parameter_sharing=true"};
+
+// After a game every agent reads the same weights (one set, updated by all), which are not
+// the weights any independent learner ends with; each agent still has its own trace and
+// decisions.
+TEST(RoleSeriesSharing, EveryAgentReadsTheSameWeights) {
+  const SoccerConfig shared("horde_5v5.yaml", kSharing), independent("horde_5v5.yaml");
+  auto s = shared.series(), i = independent.series();
+  s->play(0);
+  i->play(0);
+  ASSERT_EQ(s->agents(), 4u);
+  const Index role = 0, prediction = 1;  // the role demon (solo Greedy-GQ) and a banked GTD demon
+  ASSERT_EQ(shared.model().demons()[role].bank, kNone);
+  ASSERT_NE(shared.model().demons()[prediction].bank, kNone);
+  EXPECT_FALSE(s->horde(0).shares_weights());  // the owner
+  EXPECT_GT(s->horde(0).bank(0).resident_bytes(), 0u);
+  std::size_t nonzero = 0, differing = 0;
+  for (std::size_t k = 1; k < s->agents(); ++k) {
+    EXPECT_TRUE(s->horde(k).shares_weights());
+    EXPECT_GT(s->horde(k).steps(), 50u);
+    EXPECT_EQ(s->horde(k).bank(0).resident_bytes(), 0u);  // its bank's rows are agent 1's
+    for (std::size_t w = 0; w < 1000008; w += 13) {
+      ASSERT_EQ(s->horde(k).weight(role, w), s->horde(0).weight(role, w)) << "agent " << k << " weight " << w;
+      nonzero += s->horde(0).weight(role, w) != 0;
+      differing += s->horde(0).weight(role, w) != i->horde(0).weight(role, w);
+    }
+    for (std::size_t w = 0; w < 100; ++w)
+      ASSERT_EQ(s->horde(k).weight(prediction, w), s->horde(0).weight(prediction, w)) << "agent " << k;
+  }
+  EXPECT_GT(nonzero, 100u);
+  EXPECT_GT(differing, 100u);
+  // The agents learned from their own decisions: their last reports differ.
+  EXPECT_NE(s->horde(0).report(role).prediction, s->horde(1).report(role).prediction);
+}
+
+// With one shared set of weights the team learning from scratch still beats the ball-chasing
+// swarm: +0.67 goals a game over 60 games at seed 1 (+0.60 over the first 30). The standard
+// error of a 60-game mean is about 0.24 (sd 1.86 a game against the swarm), so more than 0.4
+// is a win by over 1.6 standard errors. (Seeds 1-4 gave +0.67 to +1.18 with sharing, +0.43 to
+// +1.07 for the independent learners: docs/ABLATIONS.md.)
+TEST(RoleSeriesSharing, AShortSeriesBeatsTheWeakestOpponent) {
+  const SoccerConfig c("greedy_gq_3v3.yaml", {"environment.opponents=swarm", kSharing[0]});
+  auto series = c.series();
+  double sum = 0;
+  for (std::uint64_t g = 0; g < 60; ++g) sum += series->play(g).difference();
+  EXPECT_GT(sum / 60, 0.4);
+}
+
+TEST(RoleSeriesSharing, ResultsDoNotDependOnTheThreadCount) {
+  const SoccerConfig c("horde_5v5.yaml", kSharing);
+  auto one = c.series(1), two = c.series(2);
+  EXPECT_TRUE(same_games(one->play(0), two->play(0)));
+  expect_same_learning(*one, *two);
+}
+
+TEST_F(RoleSeriesFiles, ACheckpointWithSharedWeightsContinuesBitIdentically) {
+  expect_checkpoint_continues(SoccerConfig("greedy_gq_3v3.yaml", kSharing), dir_);
 }
 
 // A known outcome: two agents learning from scratch for 30 games beat the ball-chasing swarm,
@@ -279,6 +345,11 @@ TEST(RoleSeries, BadSoccerConfigsGetLocatedErrors) {
   EXPECT_NE(errors({"environment.sim.ball.roll_tua=0.8"}).find("did you mean 'roll_tau'?"), std::string::npos)
       << errors({"environment.sim.ball.roll_tua=0.8"});
   EXPECT_EQ(errors({"environment.sim.ball.roll_tau=0.8", "environment.team_size=5"}), "");
+  const std::string sharing = errors({"environment.parameter_sharing=maybe"});
+  EXPECT_NE(sharing.find("environment.parameter_sharing=maybe`: error: environment.parameter_sharing"), std::string::npos)
+      << sharing;
+  EXPECT_NE(errors({"environment.parameter_shareing=true"}).find("did you mean 'parameter_sharing'?"), std::string::npos)
+      << errors({"environment.parameter_shareing=true"});
 }
 
 }  // namespace

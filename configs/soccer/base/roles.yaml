@@ -6,6 +6,7 @@ environment:
   type: soccer_roles
   opponents: marker        # one of the two strongest scripted teams (soccer/README.md)
   games: 200
+  parameter_sharing: false # each agent its own weights, as in the paper; true: one set for the team
 
 signals:
   # r per decision interval: ball Δx − 0.01 per cycle − 5 if a teammate is within 1.5 m.
