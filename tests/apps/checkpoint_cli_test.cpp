@@ -89,6 +89,24 @@ class Resume : public horde::testing::TempFolderTest {
     EXPECT_EQ(untimed(read(at(a) / "summary.json")), untimed(read(at(b) / "summary.json")));
     EXPECT_NE(read(at(b) / "status.json").find("\"status\": \"done\""), std::string::npos) << read(at(b) / "status.json");
   }
+  // A 6-game series of configs/soccer/CONFIG (plus overrides) run straight, and killed after its
+  // first checkpoint and resumed: the same games, baseline games, metrics and summary.
+  void kill_and_resume_series(const std::string& config, const std::vector<std::string>& overrides) {
+    const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/" + config;
+    std::vector<std::string> args = {"environment.games=6", "run.checkpoint_every=2", "run.log.interval=1"};
+    args.insert(args.end(), overrides.begin(), overrides.end());
+    std::string joined;
+    for (const auto& a : args) joined += (joined.empty() ? "" : " ") + a;
+    run_through(soccer, joined, "straight");
+    ASSERT_EQ(run_and_stop(soccer, args, at("killed"), SIGKILL), -SIGKILL);
+    ASSERT_NE(read(at("killed") / "status.json").find("\"status\": \"running\""), std::string::npos)
+        << "the series ended before it could be killed (a very slow machine?)";
+    const Result r = run_horde("run --resume " + at("killed").string() + " --quiet --threads 2");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("series done: learner against marker"), std::string::npos) << r.out;
+    for (const char* file : {"games.csv", "baseline.csv"}) EXPECT_EQ(read(at("straight") / file), read(at("killed") / file));
+    expect_same_results("straight", "killed");
+  }
 };
 
 // Mountain Car with its Greedy-GQ controller (ε-greedy: the behaviour's random stream matters),
@@ -125,17 +143,13 @@ TEST_F(Resume, KilledRunResumesFromItsLastCheckpoint) {
 // A soccer role-learning series checkpoints at game boundaries; killed mid-game, it resumes
 // to the same games, baseline games, per-agent metrics and summary as an uninterrupted series.
 TEST_F(Resume, KilledSoccerSeriesResumesToTheSameGames) {
-  const std::string soccer = std::string(HORDE_SOURCE_DIR) + "/configs/soccer/greedy_gq_3v3.yaml";
-  const std::vector<std::string> args = {"environment.games=6", "run.checkpoint_every=2", "run.log.interval=1"};
-  run_through(soccer, "environment.games=6 run.checkpoint_every=2 run.log.interval=1", "straight");
-  ASSERT_EQ(run_and_stop(soccer, args, at("killed"), SIGKILL), -SIGKILL);
-  ASSERT_NE(read(at("killed") / "status.json").find("\"status\": \"running\""), std::string::npos)
-      << "the series ended before it could be killed (a very slow machine?)";
-  const Result r = run_horde("run --resume " + at("killed").string() + " --quiet --threads 2");
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("series done: learner against marker"), std::string::npos) << r.out;
-  for (const char* file : {"games.csv", "baseline.csv"}) EXPECT_EQ(read(at("straight") / file), read(at("killed") / file));
-  expect_same_results("straight", "killed");
+  kill_and_resume_series("greedy_gq_3v3.yaml", {});
+}
+
+// The same with one set of weights for the team (parameter sharing), on the config with 300
+// banked predictions beside the role demon: the shared weights come back with every agent.
+TEST_F(Resume, KilledSoccerSeriesWithSharedWeightsResumesToTheSameGames) {
+  kill_and_resume_series("horde_3v3.yaml", {"environment.parameter_sharing=true"});
 }
 
 // SIGTERM stops a series like SIGINT: after the game being played, status "interrupted", exit
