@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -89,6 +90,8 @@ class StateWriter {
   // Large mostly-zero arrays: only blocks of kSparseBlock values with a non-zero bit are written.
   template <class T>
   void sparse(const std::vector<T>& values) { sparse_block(values.data(), values.size(), sizeof(T)); }
+  template <class T>
+  void sparse(std::span<T> values) { sparse_block(values.data(), values.size(), sizeof(T)); }  // the same layout
   // A ZeroedArray: only its resident pages (mincore) with a non-zero bit, so untouched memory
   // is neither read nor written.
   template <class T>
@@ -142,6 +145,8 @@ class StateReader {
   }
   template <class T>
   void sparse(std::vector<T>& values) { sparse_block(values.data(), values.size(), sizeof(T)); }
+  template <class T>
+  void sparse(std::span<T> values) { sparse_block(values.data(), values.size(), sizeof(T)); }  // size as saved
   template <class T>
   void io(ZeroedArray<T>& array) { zeroed(array.data(), array.size(), sizeof(T)); }
 
