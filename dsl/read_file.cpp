@@ -6,7 +6,7 @@
 
 namespace horde {
 
-std::optional<std::string> read_file(const std::string& path, std::string* error) {
+std::optional<std::string> read_file(const std::string& path, std::string* error, std::size_t max_bytes) {
   std::error_code code;
   if (!std::filesystem::exists(path, code)) {
     *error = "cannot read '" + path + "': no such file";
@@ -14,6 +14,11 @@ std::optional<std::string> read_file(const std::string& path, std::string* error
   }
   if (std::filesystem::is_directory(path, code)) {
     *error = "cannot read '" + path + "': it is a folder";
+    return std::nullopt;
+  }
+  if (const std::uintmax_t size = std::filesystem::file_size(path, code); max_bytes > 0 && !code && size > max_bytes) {
+    *error = "cannot read '" + path + "': " + std::to_string(size) + " bytes, more than the " +
+             std::to_string(max_bytes >> 20) + " MiB a config file may have";
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);

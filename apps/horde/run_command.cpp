@@ -260,8 +260,10 @@ int learn(Session& s, const CommandLine& c) {
   } catch (const EndOfExperience&) {
     // a replay ran out of recorded steps: the run is complete
   } catch (const std::exception& e) {
-    status = "failed";
-    reason = e.what();
+    // SIGINT while Lua ran stops that Lua with an error: the run was interrupted, not broken
+    // (no checkpoint now: the step was left half done; --resume starts from the last one).
+    status = interrupted ? "interrupted" : "failed";
+    reason = interrupted ? "interrupted (SIGINT/SIGTERM) during step " + std::to_string(horde.steps() + 1) : e.what();
   }
   progress.finish(horde.steps(), horde.episodes());
   close_records(s, clock, status, reason);

@@ -253,8 +253,10 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
       progress.update(s.games, g + 1);
     }
   } catch (const std::exception& e) {
-    status = "failed";
-    reason = e.what();
+    // SIGINT while Lua ran stops that Lua with an error: interrupted, not broken (the game
+    // was left half played: no checkpoint now; --resume starts from the last one).
+    status = interrupted ? "interrupted" : "failed";
+    reason = interrupted ? "interrupted (SIGINT/SIGTERM) during game " + std::to_string(s.games.size()) : e.what();
   }
   progress.finish();
   // The learned weights stay with a finished series (for `horde evaluate`) when it checkpoints.

@@ -10,6 +10,7 @@
 #include "dsl/lua/protected_call.h"
 #include "dsl/lua/sandbox.h"
 #include "dsl/lua/stack_guard.h"
+#include "dsl/config_limits.h"
 #include "dsl/did_you_mean.h"
 #include "dsl/read_file.h"
 
@@ -32,6 +33,12 @@ std::vector<std::string> function_names(lua_State* state, int index) {
   }
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// t[name] with metamethods (run under protected_c_call): arguments t, name; result the value.
+int get_field(lua_State* state) {
+  lua_gettable(state, 1);
+  return 1;
 }
 
 }  // namespace
@@ -147,7 +154,7 @@ int LuaContext::load_module(const std::string& path, const SourceLocation& where
   int& ref = modules_[path];
   ref = LUA_REFNIL;
   std::string error;
-  std::optional<std::string> code = read_file(path, &error);
+  std::optional<std::string> code = read_file(path, &error, ConfigLimits().file_bytes);
   if (!code) {
     diagnostics.error(where, path_in_config, error);
     return ref;
@@ -188,7 +195,12 @@ Spec::FunctionPtr LuaContext::file_function(const std::string& path, const std::
   const int result = lua_absindex(L, -2), environment = lua_absindex(L, -1);
   bool found = false;
   if (lua_istable(L, result)) {
-    lua_getfield(L, result, name.c_str());
+    lua_pushvalue(L, result);
+    lua_pushstring(L, name.c_str());
+    if (auto failure = protected_c_call(*state_, get_field, 2, 1)) {  // the table's __index may fail
+      report_lua_failure(*failure, where, path_in_config, diagnostics);
+      return nullptr;
+    }
     found = lua_isfunction(L, -1);
     if (!found) lua_pop(L, 1);
   }

@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "dsl/lua/lua_state.h"
@@ -22,15 +23,23 @@ int view_index(lua_State* L) {
   return 1;
 }
 
-int view_newindex(lua_State* L) { return luaL_error(L, "signals are read-only (s.%s = ...)", lua_tostring(L, 2)); }
-
-std::string where(const LuaFunction& f) {
-  std::string at = f.defined_at.str();
-  return "Lua function" + (at.empty() ? std::string() : " at " + at);
+// #t with metamethods (run under protected_c_call): argument t; result its length.
+int length_of(lua_State* L) {
+  lua_pushinteger(L, luaL_len(L, 1));
+  return 1;
 }
 
-[[noreturn]] void fail(const LuaFunction& f, const LuaFailure& failure) {
-  std::string message = where(f) + ": " + failure.message;
+int view_newindex(lua_State* L) { return luaL_error(L, "signals are read-only (s.%s = ...)", lua_tostring(L, 2)); }
+
+std::string where(const LuaFunction& f, const std::string& role) {
+  std::string at = f.defined_at.str();
+  return "Lua function" + (at.empty() ? std::string() : " at " + at) + (role.empty() ? "" : " (" + role + ")");
+}
+
+[[noreturn]] void fail(const LuaFunction& f, const std::string& role, const LuaFailure& failure) {
+  std::string message = where(f, role) + ": " + failure.message;
+  if (failure.location.line > 0 && failure.location.str() != f.defined_at.str())
+    message = where(f, role) + ": " + failure.location.str() + ": " + failure.message;
   if (!failure.traceback.empty()) message += "\n" + failure.traceback;
   throw std::runtime_error(message);
 }
@@ -67,8 +76,8 @@ void LuaSignalView::set(std::span<const double> values) const noexcept { *curren
 void LuaSignalView::push() const { lua_rawgeti(state_->get(), LUA_REGISTRYINDEX, ref_); }
 
 LuaSignalFunction::LuaSignalFunction(std::shared_ptr<const LuaFunction> function,
-                                     std::shared_ptr<const LuaSignalView> view)
-    : function_(std::move(function)), view_(std::move(view)) {}
+                                     std::shared_ptr<const LuaSignalView> view, std::string role)
+    : function_(std::move(function)), view_(std::move(view)), role_(std::move(role)) {}
 
 double LuaSignalFunction::evaluate(std::span<const double> signals) const {
   LuaState& lua = view_->state();
@@ -76,23 +85,26 @@ double LuaSignalFunction::evaluate(std::span<const double> signals) const {
   view_->set(signals);
   function_->push(L);
   view_->push();
-  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, *failure);
+  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, role_, *failure);
   int is_number = 0;
   const double value = lua_tonumberx(L, -1, &is_number);
   if (!is_number) {
     const std::string got = luaL_typename(L, -1);
     lua_pop(L, 1);
-    throw std::runtime_error(where(*function_) + ": returned " + got + ", expected a number");
+    throw std::runtime_error(where(*function_, role_) + ": returned " + got + ", expected a number");
   }
   lua_pop(L, 1);
+  // A NaN or infinity would surface later as a demon's TD error; name the function instead.
+  if (!std::isfinite(value)) throw std::runtime_error(where(*function_, role_) + ": returned " + std::to_string(value) +
+                                                      ", expected a finite number");
   return value;
 }
 
-std::string LuaSignalFunction::describe() const { return where(*function_); }
+std::string LuaSignalFunction::describe() const { return where(*function_, role_); }
 
 LuaPolicyFunction::LuaPolicyFunction(std::shared_ptr<const LuaFunction> function,
-                                     std::shared_ptr<const LuaSignalView> view)
-    : function_(std::move(function)), view_(std::move(view)) {}
+                                     std::shared_ptr<const LuaSignalView> view, std::string role)
+    : function_(std::move(function)), view_(std::move(view)), role_(std::move(role)) {}
 
 void LuaPolicyFunction::probabilities(std::span<const double> signals, std::span<Real> probs) const {
   LuaState& lua = view_->state();
@@ -100,27 +112,41 @@ void LuaPolicyFunction::probabilities(std::span<const double> signals, std::span
   view_->set(signals);
   function_->push(L);
   view_->push();
-  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, *failure);
+  if (auto failure = protected_call(lua, 1, 1)) fail(*function_, role_, *failure);
   if (!lua_istable(L, -1)) {
     const std::string got = luaL_typename(L, -1);
     lua_pop(L, 1);
-    throw std::runtime_error(where(*function_) + ": returned " + got + ", expected a list of " +
+    throw std::runtime_error(where(*function_, role_) + ": returned " + got + ", expected a list of " +
                              std::to_string(probs.size()) + " probabilities");
   }
-  const lua_Integer n = static_cast<lua_Integer>(luaL_len(L, -1));
+  lua_pushvalue(L, -1);
+  if (auto failure = protected_c_call(lua, length_of, 1, 1)) {  // the list's __len may fail
+    lua_pop(L, 1);
+    fail(*function_, role_, *failure);
+  }
+  const lua_Integer n = lua_tointeger(L, -1);
+  lua_pop(L, 1);
   if (n != static_cast<lua_Integer>(probs.size())) {
     lua_pop(L, 1);
-    throw std::runtime_error(where(*function_) + ": returned " + std::to_string(n) + " probabilities, expected " +
+    throw std::runtime_error(where(*function_, role_) + ": returned " + std::to_string(n) + " probabilities, expected " +
                              std::to_string(probs.size()) + " (one per action)");
   }
   for (lua_Integer a = 1; a <= n; ++a) {
     lua_rawgeti(L, -1, a);
-    probs[static_cast<std::size_t>(a - 1)] = static_cast<Real>(lua_tonumber(L, -1));
+    int is_number = 0;
+    const double p = lua_tonumberx(L, -1, &is_number);
     lua_pop(L, 1);
+    if (!is_number || !std::isfinite(p)) {
+      lua_pop(L, 1);
+      throw std::runtime_error(where(*function_, role_) + ": probability " + std::to_string(a) + " is " +
+                               (is_number ? std::to_string(p) : std::string("not a number")) +
+                               ", expected a finite number");
+    }
+    probs[static_cast<std::size_t>(a - 1)] = static_cast<Real>(p);
   }
   lua_pop(L, 1);
 }
 
-std::string LuaPolicyFunction::describe() const { return where(*function_); }
+std::string LuaPolicyFunction::describe() const { return where(*function_, role_); }
 
 }  // namespace horde

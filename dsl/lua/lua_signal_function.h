@@ -36,29 +36,34 @@ class LuaSignalView {
 };
 
 // A Lua function of the state returning a number. A Lua error, an exhausted budget or a
-// non-number result throws std::runtime_error naming the function's file:line, with Lua's
-// message and traceback.
+// non-number, NaN or infinite result throws std::runtime_error naming the function's
+// file:line and what it computes (`role`: the signal, e.g. "demons.v.question.r"), with
+// Lua's message and traceback.
 class LuaSignalFunction final : public SignalFunction {
  public:
-  LuaSignalFunction(std::shared_ptr<const LuaFunction> function, std::shared_ptr<const LuaSignalView> view);
+  LuaSignalFunction(std::shared_ptr<const LuaFunction> function, std::shared_ptr<const LuaSignalView> view,
+                    std::string role = "");
   double evaluate(std::span<const double> signals) const override;
   std::string describe() const override;
 
  private:
   std::shared_ptr<const LuaFunction> function_;
   std::shared_ptr<const LuaSignalView> view_;
+  std::string role_;  // the signal it computes, for messages ("" when unknown)
 };
 
 // A Lua policy: function(s) returning a list of A probabilities.
 class LuaPolicyFunction final : public PolicyFunction {
  public:
-  LuaPolicyFunction(std::shared_ptr<const LuaFunction> function, std::shared_ptr<const LuaSignalView> view);
+  LuaPolicyFunction(std::shared_ptr<const LuaFunction> function, std::shared_ptr<const LuaSignalView> view,
+                    std::string role = "");
   void probabilities(std::span<const double> signals, std::span<Real> probs) const override;
   std::string describe() const override;
 
  private:
   std::shared_ptr<const LuaFunction> function_;
   std::shared_ptr<const LuaSignalView> view_;
+  std::string role_;  // the policy's name, for messages ("" when unknown)
 };
 
 }  // namespace horde

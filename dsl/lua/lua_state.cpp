@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace horde {
@@ -35,32 +36,69 @@ LuaState::~LuaState() {
 LuaState& LuaState::of(lua_State* state) { return **static_cast<LuaState**>(lua_getextraspace(state)); }
 
 void LuaState::start_budget() {
-  budget_exceeded_ = false;
+  stop_ = LuaStop::none;
   memory_refused_ = false;
   memory_refused_at_.clear();
-  if (limits_.instruction_budget <= 0) {
+  const bool counting = limits_.instruction_budget > 0;
+  const bool watched = limits_.wall_clock_seconds > 0 || limits_.interrupt;
+  if (!counting && !watched) {
     lua_sethook(state_, nullptr, 0, 0);
     return;
   }
-  remaining_ = limits_.instruction_budget;
-  period_ = static_cast<int>(std::min<std::int64_t>(limits_.instruction_budget, 1000));
+  remaining_ = counting ? limits_.instruction_budget : std::numeric_limits<std::int64_t>::max();
+  if (limits_.wall_clock_seconds > 0) {
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(limits_.wall_clock_seconds));
+  }
+  period_ = static_cast<int>(std::min<std::int64_t>(counting ? limits_.instruction_budget : 1000, 1000));
   lua_sethook(state_, &LuaState::count_hook, LUA_MASKCOUNT, period_);
+}
+
+double LuaState::instructions_left() const {
+  if (limits_.instruction_budget <= 0) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(std::max<std::int64_t>(remaining_, 0));
+}
+
+void LuaState::raise_stop(lua_State* state, LuaStop why, const char* what, int level) {
+  // Once stopped, fail at every instruction so that a script cannot catch the error with
+  // pcall and carry on.
+  if (stop_ == LuaStop::none) {
+    stop_ = why;
+    lua_sethook(state, &LuaState::count_hook, LUA_MASKCOUNT, 1);
+  }
+  luaL_where(state, level);  // 0 in a hook: the Lua function being run; 1 in a C function: its caller
+  switch (stop_) {
+    case LuaStop::wall_clock:
+      lua_pushfstring(state, "wall-clock limit of %f s exceeded", limits_.wall_clock_seconds);
+      break;
+    case LuaStop::interrupt: lua_pushstring(state, "interrupted (SIGINT/SIGTERM) while Lua ran"); break;
+    default:
+      lua_pushfstring(state, "instruction budget of %I exceeded", static_cast<lua_Integer>(limits_.instruction_budget));
+      break;
+  }
+  if (what) lua_pushfstring(state, " (%s)", what);
+  lua_concat(state, what ? 3 : 2);
+  lua_error(state);
+  std::abort();  // lua_error does not return
 }
 
 void LuaState::count_hook(lua_State* state, lua_Debug*) {
   LuaState& self = of(state);
+  if (self.stop_ != LuaStop::none) self.raise_stop(state, self.stop_, nullptr, 0);
   self.remaining_ -= self.period_;
-  if (self.remaining_ >= 0) return;
-  // Once exhausted, fail at every instruction so that a script cannot catch the error with
-  // pcall and carry on.
-  if (!self.budget_exceeded_) {
-    self.budget_exceeded_ = true;
-    lua_sethook(state, &LuaState::count_hook, LUA_MASKCOUNT, 1);
-  }
-  luaL_where(state, 0);  // level 0 in a hook: the Lua function being run
-  lua_pushfstring(state, "instruction budget of %I exceeded", static_cast<lua_Integer>(self.limits_.instruction_budget));
-  lua_concat(state, 2);
-  lua_error(state);
+  if (self.remaining_ < 0) self.raise_stop(state, LuaStop::budget, nullptr, 0);
+  if (self.limits_.interrupt && self.limits_.interrupt->load(std::memory_order_relaxed))
+    self.raise_stop(state, LuaStop::interrupt, nullptr, 0);
+  if (self.limits_.wall_clock_seconds > 0 && std::chrono::steady_clock::now() > self.deadline_)
+    self.raise_stop(state, LuaStop::wall_clock, nullptr, 0);
+}
+
+void LuaState::charge(lua_State* state, double instructions, const char* what) {
+  if (stop_ != LuaStop::none) raise_stop(state, stop_, what, 1);
+  if (limits_.instruction_budget <= 0) return;
+  if (!(instructions <= static_cast<double>(remaining_))) raise_stop(state, LuaStop::budget, what, 1);
+  remaining_ -= static_cast<std::int64_t>(instructions);
 }
 
 void* LuaState::allocate(void* opaque, void* block, std::size_t old_size, std::size_t new_size) {

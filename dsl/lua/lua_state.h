@@ -1,8 +1,12 @@
 // The owner of one lua_State: created with a custom allocator that enforces a memory cap
-// and a count hook that enforces an instruction budget, closed on destruction. Every
-// config load shares one state (kept alive by the Lua functions it produced).
+// and a count hook that enforces an instruction budget, a wall-clock limit and SIGINT,
+// closed on destruction. Library functions that do unbounded work in C (string patterns,
+// string.rep, table.concat) charge it to the same budget (dsl/lua/bounded_library.h).
+// Every config load shares one state (kept alive by the Lua functions it produced).
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -18,7 +22,12 @@ namespace horde {
 struct LuaLimits {
   std::int64_t instruction_budget = 100'000'000;   // VM instructions per call from C (<= 0: unlimited)
   std::size_t memory_cap = std::size_t{256} << 20;  // bytes the whole state may hold (0: unlimited)
+  double wall_clock_seconds = 10.0;                  // seconds per call from C, a backstop (<= 0: unlimited)
+  const std::atomic<bool>* interrupt = nullptr;      // when set and raised (SIGINT), running Lua stops
 };
+
+// Why running Lua was stopped from outside the script (none: it was not).
+enum class LuaStop { none, budget, wall_clock, interrupt };
 
 class LuaState {
  public:
@@ -33,10 +42,17 @@ class LuaState {
   // The owner of a lua_State created by this class (stored in the state's extra space).
   static LuaState& of(lua_State* state);
 
-  // Starts a fresh instruction budget and clears the limit flags (before each call from C).
+  // Starts a fresh instruction budget and clock and clears the limit flags (before each call from C).
   void start_budget();
-  // True when the budget ran out since start_budget().
-  bool budget_exceeded() const { return budget_exceeded_; }
+  // True when the budget, the clock or an interrupt stopped Lua since start_budget().
+  bool budget_exceeded() const { return stop_ != LuaStop::none; }
+  // What stopped Lua since start_budget().
+  LuaStop stop() const { return stop_; }
+  // Charges `instructions` of work done in C to the budget; raises the budget error (a Lua
+  // error, so call it only from a C function running in Lua) when they do not fit.
+  void charge(lua_State* state, double instructions, const char* what);
+  // Instructions left in the current budget (infinity when unlimited).
+  double instructions_left() const;
   // True when the memory cap refused an allocation since start_budget().
   bool memory_refused() const { return memory_refused_; }
   // "file:line" of the Lua code that was running when memory was refused ("" if unknown).
@@ -53,6 +69,8 @@ class LuaState {
  private:
   static void* allocate(void* self, void* block, std::size_t old_size, std::size_t new_size);
   static void count_hook(lua_State* state, lua_Debug* debug);
+  // The stop error (raised again at every instruction from now on), located at stack `level`.
+  [[noreturn]] void raise_stop(lua_State* state, LuaStop why, const char* what, int level);
   void note_refusal();  // records where the refused allocation happened
 
   LuaLimits limits_;
@@ -60,7 +78,8 @@ class LuaState {
   std::size_t in_use_ = 0;
   std::int64_t remaining_ = 0;  // instructions left in the current budget
   int period_ = 1;              // instructions between two hook calls
-  bool budget_exceeded_ = false;
+  LuaStop stop_ = LuaStop::none;
+  std::chrono::steady_clock::time_point deadline_;  // end of the wall-clock limit of the current call
   bool memory_refused_ = false;
   bool closing_ = false;        // lua_close only frees: never refuse then
   std::string memory_refused_at_;

@@ -111,6 +111,13 @@ std::optional<LuaFailure> protected_call(LuaState& lua, int arguments, int resul
   return parse_failure(lua, lua.budget_exceeded() ? LuaFailure::Kind::budget : LuaFailure::Kind::runtime, text);
 }
 
+std::optional<LuaFailure> protected_c_call(LuaState& lua, int (*function)(lua_State*), int arguments, int results) {
+  lua_State* state = lua.get();
+  lua_pushcfunction(state, function);
+  lua_insert(state, lua_gettop(state) - arguments);
+  return protected_call(lua, arguments, results);
+}
+
 Diagnostic& report_lua_failure(const LuaFailure& failure, const SourceLocation& fallback, const KeyPath& path,
                                Diagnostics& diagnostics) {
   std::string message;

@@ -30,6 +30,11 @@ std::optional<LuaFailure> load_chunk(LuaState& lua, std::string_view code, const
 // and a traceback handler; on success leaves `results` values, on failure leaves nothing.
 std::optional<LuaFailure> protected_call(LuaState& lua, int arguments, int results);
 
+// Calls the C function `function` with the `arguments` values on top of the stack, as
+// protected_call does: for C code that may run metamethods (__index, __len), which must
+// never run unprotected.
+std::optional<LuaFailure> protected_c_call(LuaState& lua, int (*function)(lua_State*), int arguments, int results);
+
 // Reports a failure at its Lua location (or `fallback` when Lua named none) as
 // "Lua syntax error: ...", "Lua error: ...", "instruction budget of N exceeded" or
 // "memory cap of N MiB exceeded", with the traceback as a note.

@@ -3,10 +3,14 @@
 #include <lua.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string_view>
 #include <vector>
+
+#include "dsl/lua/bounded_library.h"
+#include "dsl/lua/lua_state.h"
 
 namespace horde {
 namespace {
@@ -88,6 +92,44 @@ int print_to_stderr(lua_State* state) {
   return 0;
 }
 
+// setmetatable(t, mt) without finalisers: Lua runs __gc with the count hook off (at any
+// allocation, even outside a call from C), so a finaliser could loop forever.
+int setmetatable_without_gc(lua_State* state) {
+  if (lua_istable(state, 2) && lua_getfield(state, 2, "__gc") != LUA_TNIL) {
+    return luaL_error(state, "__gc finalisers are not available in the Horde sandbox (they would run outside the "
+                             "instruction budget)");
+  }
+  lua_settop(state, 2);
+  lua_pushvalue(state, lua_upvalueindex(1));
+  lua_insert(state, 1);
+  lua_call(state, 2, 1);
+  return 1;
+}
+
+// xpcall(f, handler, ...): as pcall, then the handler on the error value. Lua would run a
+// message handler during the error, with the count hook off after a budget error, so a
+// looping handler could hang; here it runs as ordinary code (the sandbox has no debug
+// library, so a handler cannot tell the difference). A stopped budget is never handled.
+int xpcall_after_unwinding(lua_State* state) {
+  const int count = lua_gettop(state);
+  luaL_checktype(state, 2, LUA_TFUNCTION);
+  lua_pushvalue(state, 1);
+  for (int i = 3; i <= count; ++i) lua_pushvalue(state, i);
+  const int status = lua_pcall(state, count - 2 < 0 ? 0 : count - 2, LUA_MULTRET, 0);
+  if (status == LUA_OK) {
+    lua_pushboolean(state, 1);
+    lua_insert(state, count + 1);
+    return lua_gettop(state) - count;
+  }
+  if (status == LUA_ERRMEM || LuaState::of(state).budget_exceeded()) return lua_error(state);
+  lua_pushvalue(state, 2);
+  lua_insert(state, -2);
+  lua_call(state, 1, 1);
+  lua_pushboolean(state, 0);
+  lua_insert(state, -2);
+  return 2;
+}
+
 // The iterator of sorted_pairs: upvalue 1 holds the sorted keys, upvalue 2 the position.
 int sorted_next(lua_State* state) {
   lua_Integer position = lua_tointeger(state, lua_upvalueindex(2));
@@ -141,6 +183,8 @@ int sorted_pairs(lua_State* state) {
     }
     order.push_back(key);
   }
+  const double n = static_cast<double>(order.size());
+  LuaState::of(state).charge(state, n * std::log2(n + 2), "pairs: sorting the keys");
   std::stable_sort(order.begin(), order.end(), [](const SortKey& a, const SortKey& b) {
     if (a.rank != b.rank) return a.rank < b.rank;
     if (a.rank == 0) return a.number < b.number;
@@ -180,6 +224,12 @@ void open_sandbox(lua_State* state) {
   lua_setglobal(state, "print");
   lua_pushcfunction(state, sorted_pairs);
   lua_setglobal(state, "pairs");
+  lua_getglobal(state, "setmetatable");
+  lua_pushcclosure(state, setmetatable_without_gc, 1);
+  lua_setglobal(state, "setmetatable");
+  lua_pushcfunction(state, xpcall_after_unwinding);
+  lua_setglobal(state, "xpcall");
+  bound_library_costs(state);
 
   lua_getglobal(state, LUA_STRLIBNAME);
   lua_pushnil(state);
