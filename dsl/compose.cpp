@@ -48,9 +48,11 @@ std::optional<Spec> Composer::compose_file(const std::string& path, const Source
 
   std::optional<Spec> own;
   if (text) {
-    own = is_lua_file(path) ? load_lua_text(*text, path, lua_, diagnostics_) : load_yaml_text(*text, path, diagnostics_);
+    own = is_lua_file(path) ? load_lua_text(*text, path, lua_, diagnostics_, limits_)
+                            : load_yaml_text(*text, path, diagnostics_, limits_);
   } else {
-    own = is_lua_file(path) ? load_lua_file(path, lua_, diagnostics_) : load_yaml_file(path, diagnostics_);
+    own = is_lua_file(path) ? load_lua_file(path, lua_, diagnostics_, limits_)
+                            : load_yaml_file(path, diagnostics_, limits_);
   }
   if (!own) return std::nullopt;
   if (!text && std::find(files_.begin(), files_.end(), path) == files_.end()) files_.push_back(path);

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dsl/config_limits.h"
 #include "dsl/diagnostics.h"
 #include "dsl/lua/lua_context.h"
 #include "dsl/spec.h"
@@ -20,7 +21,8 @@ namespace horde {
 class Composer {
  public:
   // Lua configs run in `lua`; problems are reported to `diagnostics`.
-  Composer(LuaContext& lua, Diagnostics& diagnostics) : lua_(lua), diagnostics_(diagnostics) {}
+  Composer(LuaContext& lua, Diagnostics& diagnostics, ConfigLimits limits = {})
+      : lua_(lua), diagnostics_(diagnostics), limits_(limits) {}
 
   // The composed tree of the config at `path`, without `include:` keys; nullopt when the
   // root itself could not be loaded (a failed include is reported and skipped).
@@ -46,6 +48,7 @@ class Composer {
 
   LuaContext& lua_;
   Diagnostics& diagnostics_;
+  ConfigLimits limits_;  // what each file may be and expand to
   std::vector<std::string> files_;
   std::vector<std::string> chain_;            // files being composed, as shown (cycle message)
   std::vector<std::string> chain_canonical_;  // the same, canonical (cycle check)

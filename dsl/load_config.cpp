@@ -35,7 +35,7 @@ LoadedConfig load(const std::string& path, std::optional<std::string_view> text,
                   const std::vector<std::string>& overrides, const LoadOptions& options) {
   LoadedConfig loaded;
   LuaContext lua(options.lua_limits);
-  Composer composer(lua, loaded.diagnostics);
+  Composer composer(lua, loaded.diagnostics, options.config_limits);
   std::optional<Spec> composed = text ? composer.compose_text(*text, path) : composer.compose(path);
   const bool composed_cleanly = composed && !loaded.diagnostics.has_errors();
   if (composed_cleanly) {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dsl/config_limits.h"
 #include "dsl/diagnostics.h"
 #include "dsl/lua/lua_state.h"
 #include "dsl/registries.h"
@@ -17,8 +18,9 @@ namespace horde {
 
 // What a load is checked against and how Lua is limited.
 struct LoadOptions {
-  Registries registries;
-  LuaLimits lua_limits;
+  Registries registries;    // what types and parameters exist (default: shape only)
+  LuaLimits lua_limits;     // instructions, memory, time and interrupt of Lua code
+  ConfigLimits config_limits;  // bytes and values of each config file
 };
 
 // The result of a load.

@@ -25,11 +25,23 @@ struct TableKey {
 // Converts Lua values (on the stack) into spec nodes.
 class TableConverter {
  public:
-  TableConverter(LuaContext& lua, Diagnostics& diagnostics)
-      : lua_(lua), state_(lua.state()->get()), diagnostics_(diagnostics) {}
+  TableConverter(LuaContext& lua, Diagnostics& diagnostics, std::size_t max_values)
+      : lua_(lua), state_(lua.state()->get()), diagnostics_(diagnostics), values_left_(max_values),
+        max_values_(max_values) {}
 
   Spec convert(int index, const SourceLocation& inherited, const KeyPath& path, int depth) {
     index = lua_absindex(state_, index);
+    if (exhausted_) return Spec::null(inherited);
+    if (values_left_ == 0) {
+      // A table is converted at every reference: {t, t, ...} 10^4 times of t of 10^4 is 10^8 values.
+      exhausted_ = true;
+      diagnostics_.error(tagged_location(state_, index).value_or(inherited), path,
+                         "the config expands to more than " + std::to_string(max_values_) +
+                             " values (a table referenced many times counts at every reference); a config file "
+                             "may hold at most that many");
+      return Spec::null(inherited);
+    }
+    --values_left_;
     switch (lua_type(state_, index)) {
       case LUA_TNIL: return Spec::null(inherited);
       case LUA_TBOOLEAN: return Spec::boolean(lua_toboolean(state_, index) != 0, inherited);
@@ -140,12 +152,15 @@ class TableConverter {
   lua_State* state_;
   Diagnostics& diagnostics_;
   std::set<const void*> open_tables_;  // tables being converted (cycle check)
+  std::size_t values_left_;            // values this file may still convert to
+  std::size_t max_values_;             // the budget it started with
+  bool exhausted_ = false;             // the budget ran out: convert nothing more
 };
 
 }  // namespace
 
 std::optional<Spec> load_lua_text(std::string_view code, const std::string& file, LuaContext& lua,
-                                  Diagnostics& diagnostics) {
+                                  Diagnostics& diagnostics, const ConfigLimits& limits) {
   lua_State* L = lua.state()->get();
   StackGuard guard(L);
   if (!lua.run_file_chunk(code, file, diagnostics)) return std::nullopt;
@@ -155,21 +170,22 @@ std::optional<Spec> load_lua_text(std::string_view code, const std::string& file
     return std::nullopt;
   }
   const std::size_t errors_before = diagnostics.error_count();
-  TableConverter converter(lua, diagnostics);
+  TableConverter converter(lua, diagnostics, limits.values);
   Spec spec = converter.convert(-1, SourceLocation::in_lua(file, 0), KeyPath(), 0);
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   return spec;
 }
 
-std::optional<Spec> load_lua_file(const std::string& path, LuaContext& lua, Diagnostics& diagnostics) {
+std::optional<Spec> load_lua_file(const std::string& path, LuaContext& lua, Diagnostics& diagnostics,
+                                  const ConfigLimits& limits) {
   std::string error;
-  std::optional<std::string> code = read_file(path, &error);
+  std::optional<std::string> code = read_file(path, &error, limits.file_bytes);
   if (!code) {
     diagnostics.error(SourceLocation::in_lua(path, 0), error);
     return std::nullopt;
   }
   lua.add_file(path);
-  return load_lua_text(*code, path, lua, diagnostics);
+  return load_lua_text(*code, path, lua, diagnostics, limits);
 }
 
 }  // namespace horde

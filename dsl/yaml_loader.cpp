@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "dsl/read_file.h"
 #include "dsl/yaml_scalar.h"
@@ -14,11 +15,23 @@ namespace {
 // Converts yaml-cpp nodes to spec nodes; `locate` turns a mark into a location.
 class Converter {
  public:
-  Converter(std::string_view text, std::function<SourceLocation(const YAML::Mark&)> locate, Diagnostics& diagnostics)
-      : text_(text), locate_(std::move(locate)), diagnostics_(diagnostics) {}
+  Converter(std::string_view text, std::function<SourceLocation(const YAML::Mark&)> locate, Diagnostics& diagnostics,
+            std::size_t max_values)
+      : text_(text), locate_(std::move(locate)), diagnostics_(diagnostics), values_left_(max_values) {}
 
   // The spec for `node`; `fallback` locates nodes whose mark yaml-cpp leaves unset.
   Spec convert(const YAML::Node& node, const SourceLocation& fallback, const KeyPath& path) {
+    if (exhausted_) return Spec::null(fallback);
+    if (values_left_ == 0) {
+      // An alias is expanded at every use: 9 aliases of 9 aliases, 7 deep, are 10^7 values.
+      exhausted_ = true;
+      diagnostics_.error(node.Mark().is_null() ? fallback : locate_(node.Mark()), path,
+                         "the config expands to more than " + std::to_string(max_values_) +
+                             " values (every use of a YAML alias counts); a config file may hold at most that many");
+      return Spec::null(fallback);
+    }
+    --values_left_;
+    if (node.IsMap() || node.IsSequence()) check_collection_tag(node, path);
     switch (node.Type()) {
       case YAML::NodeType::Sequence: return convert_sequence(node, path);
       case YAML::NodeType::Map: return convert_map(node, path);
@@ -56,6 +69,17 @@ class Converter {
       map.entries().push_back(Spec::Entry{key, key_where, convert(pair.second, key_where, path.key(key))});
     }
     return map;
+  }
+
+  // Maps and lists take no tags but the standard ones: `!!python/object` or `!point` would be
+  // ignored otherwise, and a reader could think they meant something.
+  void check_collection_tag(const YAML::Node& node, const KeyPath& path) {
+    const std::string& tag = node.Tag();
+    if (tag == "?" || tag == "!" || tag.empty() || tag == "tag:yaml.org,2002:map" || tag == "tag:yaml.org,2002:seq")
+      return;
+    diagnostics_.error(locate_(node.Mark()), path,
+                       "unsupported YAML tag '" + tag + "' on a " + (node.IsMap() ? "map" : "list") +
+                           " (tags are not used by Horde configs)");
   }
 
   Spec convert_scalar(const YAML::Node& node, const KeyPath& path) {
@@ -99,11 +123,35 @@ class Converter {
   std::string_view text_;
   std::function<SourceLocation(const YAML::Mark&)> locate_;
   Diagnostics& diagnostics_;
+  std::size_t values_left_;       // values this file may still convert to
+  std::size_t max_values_ = values_left_;
+  bool exhausted_ = false;        // the budget ran out: convert nothing more
 };
+
+// The first tab in the indentation of a line at or before `line` (0-based), as a mark; YAML
+// forbids tabs there, and yaml-cpp's own message ("illegal map value") does not say so.
+std::optional<YAML::Mark> tab_in_indentation(std::string_view text, int line) {
+  int current = 0;
+  for (std::size_t start = 0; start < text.size() && current <= line; ++current) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    for (std::size_t i = start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i) {
+      if (text[i] != '\t') continue;
+      YAML::Mark mark;
+      mark.line = current;
+      mark.column = static_cast<int>(i - start);
+      mark.pos = static_cast<int>(i);
+      return mark;
+    }
+    start = end + 1;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
-std::optional<Spec> load_yaml_text(std::string_view text, const std::string& file, Diagnostics& diagnostics) {
+std::optional<Spec> load_yaml_text(std::string_view text, const std::string& file, Diagnostics& diagnostics,
+                                   const ConfigLimits& limits) {
   auto locate = [&file](const YAML::Mark& mark) {
     return mark.is_null() ? SourceLocation::in_file(file, 0, 0)
                           : SourceLocation::in_file(file, mark.line + 1, mark.column + 1);
@@ -112,23 +160,28 @@ std::optional<Spec> load_yaml_text(std::string_view text, const std::string& fil
   try {
     root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& failure) {
-    diagnostics.error(locate(failure.mark), "YAML syntax error: " + failure.msg);
+    if (auto tab = tab_in_indentation(text, failure.mark.is_null() ? 1 << 30 : failure.mark.line)) {
+      diagnostics.error(locate(*tab), "YAML syntax error: a tab indents this line; YAML forbids tabs for "
+                                      "indentation (indent with spaces)");
+    } else {
+      diagnostics.error(locate(failure.mark), "YAML syntax error: " + failure.msg);
+    }
     return std::nullopt;
   }
   const SourceLocation start = SourceLocation::in_file(file, 1, 1);
   if (!root.IsDefined() || root.IsNull()) return Spec::map({}, start);
-  Converter converter(text, locate, diagnostics);
+  Converter converter(text, locate, diagnostics, limits.values);
   return converter.convert(root, start, KeyPath());
 }
 
-std::optional<Spec> load_yaml_file(const std::string& path, Diagnostics& diagnostics) {
+std::optional<Spec> load_yaml_file(const std::string& path, Diagnostics& diagnostics, const ConfigLimits& limits) {
   std::string error;
-  std::optional<std::string> text = read_file(path, &error);
+  std::optional<std::string> text = read_file(path, &error, limits.file_bytes);
   if (!text) {
     diagnostics.error(SourceLocation::in_file(path, 0, 0), error);
     return std::nullopt;
   }
-  return load_yaml_text(*text, path, diagnostics);
+  return load_yaml_text(*text, path, diagnostics, limits);
 }
 
 std::optional<Spec> parse_yaml_value(std::string_view text, const SourceLocation& where, Diagnostics& diagnostics) {
@@ -140,7 +193,7 @@ std::optional<Spec> parse_yaml_value(std::string_view text, const SourceLocation
     diagnostics.error(where, "cannot parse the value '" + std::string(text) + "': " + failure.msg);
     return std::nullopt;
   }
-  Converter converter(text, [&where](const YAML::Mark&) { return where; }, diagnostics);
+  Converter converter(text, [&where](const YAML::Mark&) { return where; }, diagnostics, ConfigLimits().values);
   return converter.convert(root, where, KeyPath());
 }
 

@@ -95,5 +95,42 @@ TEST(YamlLoader, OverrideValuesAreYamlLocatedAtTheOverride) {
             "override #1 `x=[1, {a: 2}]`: error: cannot parse the value '[1,': end of sequence flow not found");
 }
 
+// Issue 23, Memory bombs: aliases expand at every use; the value budget stops them.
+TEST(YamlLoader, AliasBombStopsAtTheValueBudget) {
+  Diagnostics diagnostics;
+  ConfigLimits limits;
+  limits.values = 1000;
+  const std::string bomb = "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                           "c: [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n";
+  EXPECT_FALSE(load_yaml_text(bomb, "t.yaml", diagnostics, limits) && !diagnostics.has_errors());
+  EXPECT_EQ(diagnostics.report(),
+            "t.yaml:1:35: error: c[7][8][9]: the config expands to more than 1000 values (every use of a YAML alias "
+            "counts); a config file may hold at most that many\n1 error\n");
+  Diagnostics fine;
+  limits.values = 1234;  // the root, a (1 + 10), b (1 + 10 * 11) and c (1 + 10 * 111): exactly the budget
+  ASSERT_TRUE(load_yaml_text(bomb, "t.yaml", fine, limits));
+  EXPECT_FALSE(fine.has_errors()) << fine.report();
+}
+
+// Issue 23, Smaller: YAML forbids tabs for indentation; say so.
+TEST(YamlLoader, TabIndentationIsNamed) {
+  Diagnostics diagnostics;
+  EXPECT_FALSE(load_yaml_text("run:\n  steps: 1\n\tseed: 2\n", "t.yaml", diagnostics));
+  EXPECT_EQ(diagnostics.report(),
+            "t.yaml:3:1: error: YAML syntax error: a tab indents this line; YAML forbids tabs for indentation (indent "
+            "with spaces)\n1 error\n");
+}
+
+// Issue 23, Smaller: tags on maps and lists were ignored.
+TEST(YamlLoader, UnknownTagsOnCollectionsAreRefused) {
+  Diagnostics diagnostics;
+  load_yaml_text("a: !!python/object {x: 1}\nb: !pts [1]\nc: !!map {y: 2}\n", "t.yaml", diagnostics);
+  EXPECT_EQ(diagnostics.report(),
+            "t.yaml:1:4: error: a: unsupported YAML tag 'tag:yaml.org,2002:python/object' on a map (tags are not used "
+            "by Horde configs)\n"
+            "t.yaml:2:4: error: b: unsupported YAML tag '!pts' on a list (tags are not used by Horde configs)\n"
+            "2 errors\n");
+}
+
 }  // namespace
 }  // namespace horde
