@@ -238,9 +238,62 @@ class Compiler {
       blueprint_.features.push_back({name, entry->build(params, lookup(), names_.size())});
       shared_features_[key] = name;
     } catch (const std::exception& e) {
-      diagnostics_.error(spec.location(), path, e.what());
+      KeyPath where = path;
+      const Spec* value = parameter_named_in(e.what(), spec, where);
+      diagnostics_.error(value ? value->location() : spec.location(), where, e.what());
     }
     return name;
+  }
+
+  // The value a builder's message "Kind: name = value: expected ..." names (name such as
+  // "variables[1].max" or "tilings"), found in `spec` by the longest suffix of that name that
+  // is a path there, else by a key of that name that occurs once: so that the error points
+  // where the value came from (the including file, an override), not at the section. Null
+  // (and `path` unchanged) when it names nothing there.
+  static const Spec* parameter_named_in(const std::string& message, const Spec& spec, KeyPath& path) {
+    const std::size_t colon = message.find(": "), equals = message.find(" = ");
+    if (colon == std::string::npos || equals == std::string::npos || equals < colon) return nullptr;
+    std::vector<std::pair<std::string, long>> parts;  // key, or "" with an index
+    const std::string name = message.substr(colon + 2, equals - colon - 2);
+    for (std::size_t start = 0; start <= name.size();) {
+      std::size_t end = name.find_first_of(".[", start);
+      if (end == std::string::npos) end = name.size();
+      if (end > start) parts.emplace_back(name.substr(start, end - start), -1);
+      if (end < name.size() && name[end] == '[') {
+        const std::size_t close = name.find(']', end);
+        if (close == std::string::npos) return nullptr;
+        try {
+          parts.emplace_back("", std::stol(name.substr(end + 1, close - end - 1)));
+        } catch (const std::exception&) {
+          return nullptr;
+        }
+        start = close + 1;
+        if (start < name.size() && name[start] == '.') ++start;
+      } else {
+        start = end + 1;
+      }
+    }
+    for (std::size_t first = 0; first < parts.size(); ++first) {
+      const Spec* at = &spec;
+      KeyPath walked = path;
+      for (std::size_t k = first; at && k < parts.size(); ++k) {
+        const auto& [key, index] = parts[k];
+        if (index < 0) {
+          at = at->is_map() ? at->find(key) : nullptr;
+          walked = walked.key(key);
+        } else {
+          at = at->is_list() && static_cast<std::size_t>(index) < at->items().size()
+                   ? &at->items()[static_cast<std::size_t>(index)]
+                   : nullptr;
+          walked = walked.index(static_cast<std::size_t>(index));
+        }
+      }
+      if (at && first < parts.size() && (parts[first].second < 0 || first > 0)) {
+        path = walked;
+        return at;
+      }
+    }
+    return nullptr;
   }
 
   // A tile coder's variables with the ranges they leave out taken from the environment's
@@ -350,7 +403,7 @@ class Compiler {
       const bool own_target = decl.learner == LearnerKind::greedy_gq || decl.learner == LearnerKind::off_pac;
       const std::string target = policy_ref(*q.find("target"), path.key("question").key("target"));
       if (!own_target) decl.target = target;
-      else check_own_target(decl, *q.find("target"), path.key("question").key("target"));
+      else check_own_target(decl, target, *q.find("target"), path.key("question").key("target"));
       decl.gamma = slot_signal(*q.find("gamma"), path.key("question").key("gamma"), question_functions());
       decl.reward = slot_signal(*q.find("r"), path.key("question").key("r"), question_functions());
       decl.z = slot_signal(*q.find("z"), path.key("question").key("z"), question_functions());
@@ -373,12 +426,21 @@ class Compiler {
     blueprint_.behaviour = behaviour;
   }
 
-  // A greedy_gq / off_pac demon learns its own target: the config must say so.
-  void check_own_target(const DemonDecl& decl, const Spec& slot, const KeyPath& path) {
+  // A greedy_gq / off_pac demon learns its own target: the config must say so. `name` is the
+  // policy the slot resolved to (an inline policy equal to a declared one shares its name).
+  void check_own_target(const DemonDecl& decl, const std::string& name, const Spec& slot, const KeyPath& path) {
     const PolicyDecl* p = nullptr;
-    const std::string name = slot.is_string() ? slot.as_string() : path.str();
     for (const auto& q : blueprint_.policies)
       if (q.name == name) p = &q;
+    if (p && !p->demon.empty() && p->demon != decl.name && !declares_demon(p->demon)) {
+      // A typo in the policy's demon: say so there, not "write what you wrote".
+      const Spec* declared = config_.at(KeyPath().key("policies").key(name));
+      const Spec* demon = declared ? declared->find("demon") : slot.is_map() ? slot.find("demon") : nullptr;
+      const KeyPath demon_path = declared ? KeyPath().key("policies").key(name).key("demon") : path.key("demon");
+      diagnostics_.error(demon ? demon->location() : slot.location(), demon_path, "unknown demon '" + p->demon + "'")
+          .suggest(p->demon, demon_names());
+      return;
+    }
     const bool greedy = decl.learner == LearnerKind::greedy_gq;
     const bool ok = p && p->demon == decl.name &&
                     (greedy ? p->kind == PolicyKind::greedy
@@ -390,11 +452,30 @@ class Compiler {
                              ", demon: " + decl.name + "}");
   }
 
+  // Whether the config declares a demon named `name`.
+  bool declares_demon(const std::string& name) const {
+    const std::vector<std::string> names = demon_names();
+    return std::find(names.begin(), names.end(), name) != names.end();
+  }
+
+  // The names of the config's demons, in order.
+  std::vector<std::string> demon_names() const {
+    std::vector<std::string> names;
+    if (const Spec* demons = config_.find("demons"); demons && demons->is_list())
+      for (const Spec& d : demons->items())
+        if (const Spec* n = d.find("name"); n && n->is_string()) names.push_back(n->as_string());
+    return names;
+  }
+
   void bind_lua(CompiledHorde& out) {
     if (lua_signals_.empty() && lua_policies_.empty()) return;
     auto view = std::make_shared<LuaSignalView>(lua_, names_);
-    for (auto& [k, f] : lua_signals_) blueprint_.signals[k].function = std::make_shared<LuaSignalFunction>(f, view);
-    for (auto& [k, f] : lua_policies_) blueprint_.policies[k].function = std::make_shared<LuaPolicyFunction>(f, view);
+    for (auto& [k, f] : lua_signals_)
+      blueprint_.signals[k].function =
+          std::make_shared<LuaSignalFunction>(f, view, "signal " + blueprint_.signals[k].name);
+    for (auto& [k, f] : lua_policies_)
+      blueprint_.policies[k].function =
+          std::make_shared<LuaPolicyFunction>(f, view, "policy " + blueprint_.policies[k].name);
     out.view = view;
   }
 

@@ -1,5 +1,8 @@
 #include "dsl/merge.h"
 
+#include <set>
+#include <string>
+
 namespace horde {
 
 bool is_named_list(const Spec& spec) {
@@ -22,8 +25,10 @@ void merge_onto(Spec& base, const Spec& overlay) {
     return;
   }
   if (is_named_list(base) && is_named_list(overlay)) {
+    std::set<std::string> overlay_names;  // a name twice in one file is a duplicate for validation, not a merge
     for (const Spec& item : overlay.items()) {
-      if (Spec* existing = base.find_named(*item.element_name())) {
+      const bool again = !overlay_names.insert(*item.element_name()).second;
+      if (Spec* existing = again ? nullptr : base.find_named(*item.element_name())) {
         merge_onto(*existing, item);
       } else {
         base.items().push_back(item);

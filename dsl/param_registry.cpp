@@ -1,5 +1,7 @@
 #include "dsl/param_registry.h"
 
+#include <cstdint>
+#include <string>
 #include <type_traits>
 
 namespace horde {
@@ -11,10 +13,24 @@ Schema with_bounds(Schema schema, const ParamSpec& param) {
   return schema;
 }
 
+// Builders narrow integer parameters to 32 bits (sizes, counts, indices): without a bound of
+// its own, an integer must fit, or 4294967296 would wrap to 0. Checked before narrowing.
+Schema with_integer_bounds(const ParamSpec& param) {
+  return with_bounds(Schema::integer(), param).then([](Spec& value, const KeyPath& path, ValidationContext& context) {
+    constexpr std::int64_t kLowest = -2147483648LL, kHighest = 2147483647LL;
+    if (!value.is_int() || (value.as_int() >= kLowest && value.as_int() <= kHighest)) return;
+    const bool low = value.as_int() < kLowest;
+    context.diagnostics.error(value.location(), path,
+                              std::to_string(value.as_int()) + " is out of range: it is stored in 32 bits (" +
+                                  (low ? "at least " + std::to_string(kLowest) : "at most " + std::to_string(kHighest)) +
+                                  ")");
+  });
+}
+
 Schema schema_of(const ParamSpec& param) {
   switch (param.type) {
     case ParamSpec::Type::number: return with_bounds(Schema::number(), param);
-    case ParamSpec::Type::integer: return with_bounds(Schema::integer(), param);
+    case ParamSpec::Type::integer: return with_integer_bounds(param);
     case ParamSpec::Type::boolean: return Schema::boolean();
     case ParamSpec::Type::text:
       return param.choices.empty() ? Schema::string() : Schema::string().one_of(param.choices);

@@ -151,6 +151,17 @@ namespace {
 
 // Reports "PATH: expected WHAT, got DESCRIPTION" at the node's location.
 void mismatch(const Spec& spec, const KeyPath& path, Diagnostics& diagnostics, const std::string& what) {
+  if (spec.is_string() && is_out_of_range_number(spec.as_string())) {
+    diagnostics.error(spec.location(), path,
+                      "the number " + spec.as_string() + " is out of the range of a 64-bit real (magnitudes from "
+                      "2.2e-308 to 1.8e308, or 0)");
+    return;
+  }
+  if (spec.is_real() && what == "an integer" && std::isfinite(spec.as_number()) &&
+      std::floor(spec.as_number()) == spec.as_number()) {
+    diagnostics.error(spec.location(), path, spec.describe() + " does not fit in a 64-bit integer");
+    return;
+  }
   diagnostics.error(spec.location(), path, "expected " + what + ", got " + spec.describe());
 }
 

@@ -96,6 +96,28 @@ Spec resolve_plain_scalar(const std::string& text, SourceLocation where) {
   return Spec::string(text, std::move(where));
 }
 
+bool is_out_of_range_number(std::string_view text) {
+  std::string_view rest = text;
+  if (!rest.empty() && (rest[0] == '-' || rest[0] == '+')) rest = rest.substr(1);
+  std::size_t i = 0, digits = 0;
+  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++digits;
+  if (i < rest.size() && rest[i] == '.') {
+    ++i;
+    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < rest.size() && (rest[i] == 'e' || rest[i] == 'E')) {
+    ++i;
+    if (i < rest.size() && (rest[i] == '-' || rest[i] == '+')) ++i;
+    if (i == rest.size()) return false;
+    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i;
+  }
+  if (i != rest.size()) return false;
+  std::int64_t integer = 0;
+  double real = 0;
+  return !parse_integer(text, &integer) && !parse_real(text, &real);
+}
+
 std::string format_real(double value) {
   if (std::isnan(value)) return ".nan";
   if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";

@@ -9,6 +9,7 @@
 #include "answers/answer_functions.h"
 #include "apps/horde/commands.h"
 #include "apps/horde/load_horde.h"
+#include "apps/horde/memory_estimate.h"
 #include "core/horde/builders.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/spec_diff.h"
@@ -122,28 +123,24 @@ int check_command(const CommandLine& c) {
   std::cout << "banks: " << m.banks().size() << "\n";
   for (std::size_t b = 0; b < m.banks().size(); ++b) {
     const CompiledBank& bank = m.banks()[b];
-    const double rows = m.feature_maps()[bank.features].map->memory();
-    const double arrays = bank.kind == PredictionKind::gtd ? 2 : 1;
-    const double reserved = rows * static_cast<double>(bank.demons.size()) * sizeof(Real) * arrays;
+    const double reserved = bank_bytes(m, b);
     bytes += reserved;
     std::cout << "  bank " << b << ": " << bank.demons.size() << " "
               << (bank.kind == PredictionKind::gtd ? "gtd" : bank.kind == PredictionKind::td ? "td" : "emphatic_td")
               << " demons over '" << m.feature_maps()[bank.features].name << "', " << bank.columns.size()
-              << " trace column(s), weights " << megabytes(reserved) << " reserved (resident only where touched)\n";
+              << " trace column(s), weights and traces " << megabytes(reserved)
+              << " reserved (resident only where touched)\n";
   }
   for (Index id : m.solo_demons()) {
     const CompiledDemon& d = m.demons()[id];
-    const double rows = m.feature_maps()[d.features].map->memory();
-    const double per_action = d.decl.learner == LearnerKind::off_pac ? 1 : static_cast<double>(m.actions());
-    const double arrays = d.decl.learner == LearnerKind::off_pac ? 2 + static_cast<double>(m.actions()) : 2;
-    const double b = rows * per_action * arrays * sizeof(Real);
+    const double b = solo_bytes(m, id);
     bytes += b;
     std::cout << "  solo " << learner_kind_name(d.decl.learner) << " demon '" << d.decl.name << "': " << megabytes(b)
               << "\n";
   }
   std::cout << "policies: " << m.policies().size() << ", behaviour '" << m.policies()[m.behaviour()].decl.name
             << "'\n";
-  std::cout << "weight memory: " << megabytes(bytes) << " reserved";
+  std::cout << "weight memory: " << megabytes(bytes) << " reserved at most (weights and traces)";
   if (soccer) {
     const int agents = soccer->config().team_size - 1;
     std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";

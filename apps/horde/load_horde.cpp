@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "apps/horde/interrupt.h"
+#include "apps/horde/memory_estimate.h"
 #include "dsl/standard_registries.h"
 #include "soccer/soccer_roles.h"
 
@@ -11,6 +13,7 @@ LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& 
   soccer::register_soccer_environments();  // the app's environments beside core's
   LoadOptions options;
   options.registries = standard_registries();
+  options.lua_limits.interrupt = &interrupted;  // Ctrl-C stops Lua too, in a load or in a step
   options.registries.environment_signals = [](const Spec& environment) -> std::optional<std::vector<std::string>> {
     Diagnostics ignored;  // a bad environment is reported by validation and compilation
     auto env = build_environment(environment, KeyPath(), ignored);
@@ -22,6 +25,12 @@ LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& 
   };
   LoadedHorde out{load_config(path, overrides, options), {}};
   if (compile && out.config.ok()) out.compiled = compile_horde(out.config.spec, out.config.lua, out.config.diagnostics);
+  if (out.compiled.model && out.config.ok()) {
+    // Refused here, before a run folder or a weight exists: check and run agree.
+    const auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(out.compiled.environment.get());
+    const int hordes = soccer && soccer->config().learning() ? soccer->config().team_size - 1 : 1;
+    require_memory_fits(*out.compiled.model, hordes, out.config.spec, out.config.diagnostics);
+  }
   return out;
 }
 
