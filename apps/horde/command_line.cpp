@@ -147,6 +147,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     if (argc == 3) c.positional.push_back(argv[2]);
     return c;
   }
+  bool out_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& flag) -> std::string {
@@ -158,6 +159,8 @@ CommandLine parse_command_line(int argc, char** argv) {
     auto flag_is = [&](const char* name) { return arg == name || arg.rfind(std::string(name) + "=", 0) == 0; };
     if (flag_is("--out")) {
       c.out = value("--out");
+      if (c.out.empty()) throw UsageError("--out: expected a folder (or a file for plot), got an empty name");
+      out_given = true;
     } else if (flag_is("--resume")) {
       c.resume = value("--resume");
     } else if (flag_is("--threads")) {
@@ -180,7 +183,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
       c.quiet = true;
-    } else if (arg.rfind("--", 0) == 0) {
+    } else if (arg.rfind("--", 0) == 0 || (arg.size() > 1 && arg[0] == '-')) {
       throw UsageError("unknown option '" + arg + "'");
     } else if (is_override(arg)) {
       c.overrides.push_back(arg);
@@ -188,6 +191,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.positional.push_back(arg);
     }
   }
+  const std::vector<std::string> writes_out = {"run", "sweep", "report", "evaluate", "plot"};
+  if (out_given && std::find(writes_out.begin(), writes_out.end(), c.command) == writes_out.end())
+    throw UsageError("--out goes with run, sweep, report, evaluate or plot (" + c.command + " writes no files)");
   check_sweep_options(c);
   if (!c.resume.empty() && c.command == "sweep") return c;
   if (c.command == "run" && c.multirun) {

@@ -26,6 +26,8 @@ RunRecord::RunRecord(const std::string& out, const std::string& config_name, con
   std::error_code ec;
   if (!out.empty()) {
     folder_ = out;
+    if (fs::exists(folder_) && !fs::is_directory(folder_))
+      throw std::runtime_error(out + ": --out names an existing file, not a folder; name a new or empty folder");
     if (fs::exists(folder_) && !fs::is_empty(folder_, ec))
       throw std::runtime_error(out + ": the run folder exists and is not empty; refusing to overwrite it");
   } else {

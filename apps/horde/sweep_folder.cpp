@@ -50,6 +50,8 @@ fs::path create_sweep_folder(const std::string& out, const std::string& name) {
   fs::path folder = out;
   std::error_code ec;
   if (!out.empty()) {
+    if (fs::exists(folder) && !fs::is_directory(folder))
+      throw std::runtime_error(out + ": --out names an existing file, not a folder; name a new or empty folder");
     if (fs::exists(folder) && !fs::is_empty(folder, ec))
       throw std::runtime_error(out + ": the sweep folder exists and is not empty; refusing to overwrite it");
   } else {
