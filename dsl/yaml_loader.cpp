@@ -1,5 +1,6 @@
 #include "dsl/yaml_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
@@ -159,6 +160,11 @@ std::optional<Spec> load_yaml_text(std::string_view text, const std::string& fil
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
+  } catch (const YAML::DeepRecursion& failure) {
+    // yaml-cpp stops at a fixed depth with the message "bad file"; say what it means.
+    diagnostics.error(locate(failure.mark), "YAML syntax error: values nested more than " +
+                                                std::to_string(failure.depth() - 1) + " levels deep");
+    return std::nullopt;
   } catch (const YAML::Exception& failure) {
     if (auto tab = tab_in_indentation(text, failure.mark.is_null() ? 1 << 30 : failure.mark.line)) {
       diagnostics.error(locate(*tab), "YAML syntax error: a tab indents this line; YAML forbids tabs for "
