@@ -1,0 +1,2 @@
+environment: {type: random_walk}
+demons: []

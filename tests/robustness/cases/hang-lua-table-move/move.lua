@@ -1,0 +1,2 @@
+table.move({1}, 1, 1e12, 1)
+return {environment = {type = "random_walk"}}

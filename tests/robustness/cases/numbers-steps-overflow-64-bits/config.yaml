@@ -1,0 +1,2 @@
+include: base.yaml
+run: {steps: 99999999999999999999}

@@ -1,0 +1,3 @@
+include: base.yaml
+features:
+  tiles: {tilings: 3}

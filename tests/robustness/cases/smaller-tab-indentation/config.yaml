@@ -1,0 +1,3 @@
+environment:
+  type: random_walk
+	states: 7

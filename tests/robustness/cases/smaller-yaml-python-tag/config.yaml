@@ -1,0 +1,1 @@
+environment: !!python/object {type: random_walk}
