@@ -14,6 +14,7 @@
 #   expect:  text that must appear in the output (stdout and stderr); repeatable
 #   absent:  text that must not appear; repeatable
 #   file:    PATH TEXT: the file PATH (in the copy) must contain TEXT; repeatable
+#   missing: PATH: nothing may exist at PATH afterwards (e.g. no run folder); repeatable
 #   kind:    located (default for exit 2: the message names FILE[:LINE[:COL]] or an override),
 #            usage (a usage error without a file), or fault (a run that must fail cleanly)
 #   seconds: the timeout (default 20)
@@ -33,7 +34,7 @@ for dir in "$cases"/*/; do
   spec="$dir/case.txt"
   [[ -f "$spec" ]] || { echo "FAIL $name: no case.txt"; fail=$((fail + 1)); continue; }
   what="" args="" exit_expected="" kind="" seconds=20
-  expects=() absents=() files=() setups=()
+  expects=() absents=() files=() setups=() missings=()
   while IFS= read -r line || [[ -n "$line" ]]; do
     [[ -z "$line" || "$line" == \#* ]] && continue
     key=${line%%:*}
@@ -47,6 +48,7 @@ for dir in "$cases"/*/; do
       expect) expects+=("$value") ;;
       absent) absents+=("$value") ;;
       file) files+=("$value") ;;
+      missing) missings+=("$value") ;;
       kind) kind=$value ;;
       seconds) seconds=$value ;;
       *) echo "FAIL $name: unknown key '$key' in case.txt"; fail=$((fail + 1)); continue 2 ;;
@@ -82,6 +84,9 @@ for dir in "$cases"/*/; do
     path=${entry%% *}
     text=${entry#* }
     grep -qF -- "$text" "$copy/$path" 2>/dev/null || problems+=("$path does not contain: $text")
+  done
+  for path in "${missings[@]}"; do
+    [[ -e "$copy/$path" ]] && problems+=("$path exists")
   done
   if [[ "$kind" == located ]] && ! grep -qE '^[^ :]+(:[0-9]+(:[0-9]+)?)?: error: |^override #[0-9]+ .*: error: ' <<<"$output"; then
     problems+=("no located error (FILE:LINE[:COL]: error: ...)")
