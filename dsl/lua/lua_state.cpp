@@ -110,7 +110,7 @@ void* LuaState::allocate(void* opaque, void* block, std::size_t old_size, std::s
     return nullptr;
   }
   const bool grows = new_size > old_size;
-  if (grows && !self.closing_ && self.limits_.memory_cap > 0 &&
+  if (grows && !self.closing_ && self.capped_ > 0 && self.limits_.memory_cap > 0 &&
       self.in_use_ + (new_size - old_size) > self.limits_.memory_cap) {
     self.note_refusal();
     return nullptr;  // Lua collects garbage and retries once, then raises a memory error

@@ -59,6 +59,11 @@ class LuaState {
   const std::string& memory_refused_at() const { return memory_refused_at_; }
   // Bytes currently allocated by the state.
   std::size_t memory_in_use() const { return in_use_; }
+  // The memory cap applies while Lua runs under protected_call or load_chunk (entered and
+  // left by them); C++ code between calls allocates freely, since a refusal there would be
+  // a Lua error outside any protected call, which aborts.
+  void enter_capped() { ++capped_; }
+  void leave_capped() { --capped_; }
 
   // Remembers the full name of a chunk, so that a name Lua shortened ("...ng/path.lua",
   // LUA_IDSIZE) can be mapped back by resolve_source().
@@ -82,6 +87,7 @@ class LuaState {
   std::chrono::steady_clock::time_point deadline_;  // end of the wall-clock limit of the current call
   bool memory_refused_ = false;
   bool closing_ = false;        // lua_close only frees: never refuse then
+  int capped_ = 0;              // protected calls running: the cap applies only inside them
   std::string memory_refused_at_;
   std::vector<std::string> sources_;
 };

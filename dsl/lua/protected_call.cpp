@@ -7,6 +7,18 @@
 namespace horde {
 namespace {
 
+// Applies the memory cap for the scope of one call into Lua.
+class CappedScope {
+ public:
+  explicit CappedScope(LuaState& lua) : lua_(lua) { lua_.enter_capped(); }
+  ~CappedScope() { lua_.leave_capped(); }
+  CappedScope(const CappedScope&) = delete;
+  CappedScope& operator=(const CappedScope&) = delete;
+
+ private:
+  LuaState& lua_;
+};
+
 // The message handler: turns any error object into text and appends the traceback.
 int add_traceback(lua_State* state) {
   const char* message = lua_tostring(state, 1);
@@ -70,7 +82,10 @@ std::optional<LuaFailure> load_chunk(LuaState& lua, std::string_view code, const
   lua_State* state = lua.get();
   if (chunk_name.starts_with("@")) lua.add_source(chunk_name.substr(1));
   lua.start_budget();
-  const int status = luaL_loadbufferx(state, code.data(), code.size(), chunk_name.c_str(), "t");
+  const int status = [&] {
+    CappedScope capped(lua);
+    return luaL_loadbufferx(state, code.data(), code.size(), chunk_name.c_str(), "t");
+  }();
   if (status == LUA_OK) return std::nullopt;
   std::string text = lua_tostring(state, -1) ? lua_tostring(state, -1) : "unknown error";
   lua_pop(state, 1);
@@ -89,7 +104,10 @@ std::optional<LuaFailure> protected_call(LuaState& lua, int arguments, int resul
   lua_pushcfunction(state, add_traceback);
   lua_insert(state, function);
   lua.start_budget();
-  const int status = lua_pcall(state, arguments, results, function);
+  const int status = [&] {
+    CappedScope capped(lua);
+    return lua_pcall(state, arguments, results, function);
+  }();
   lua_remove(state, function);
   if (status == LUA_OK) return std::nullopt;
 

@@ -12,7 +12,8 @@ struct lua_State;
 
 namespace horde {
 
-// Opens the sandboxed libraries into the globals of a fresh state.
+// Opens the sandboxed libraries into the globals of a fresh state made by LuaState (the
+// charged functions find their budget through LuaState::of).
 void open_sandbox(lua_State* state);
 
 }  // namespace horde
