@@ -35,7 +35,9 @@ std::vector<std::string> evaluate_on_sample_state(const HordeModel& model, Envir
     try {
       signals[first + s] = derived[s].function->evaluate(signals);
     } catch (const std::exception& e) {
-      problems.push_back("signal '" + derived[s].name + "': " + e.what());
+      const std::string what = e.what();  // a Lua function's message names its signal already
+      problems.push_back(what.find(derived[s].name) != std::string::npos ? what
+                                                                         : "signal '" + derived[s].name + "': " + what);
     }
   }
   std::vector<Real> probabilities(model.actions());

@@ -42,8 +42,8 @@ TEST_F(CheckSampleState, MisspeltSignalInsideLuaIsALocatedErrorWithDidYouMean) {
   const std::string path = lua_config("function(s) return s.stat * 2 end");
   const Result r = run_horde("check " + path);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find(path + ": error: on a sample state: signal 'demons.v.question.r': Lua function at " + path +
-                       ":9: unknown signal 'stat' (did you mean 'state'?)"),
+  EXPECT_NE(r.out.find(path + ": error: on a sample state: Lua function at " + path +
+                       ":9 (signal demons.v.question.r): unknown signal 'stat' (did you mean 'state'?)"),
             std::string::npos)
       << r.out;
 }
@@ -52,7 +52,7 @@ TEST_F(CheckSampleState, LuaErrorIsReportedWithItsLine) {
   const std::string path = lua_config("function(s) return nil + 1 end");
   const Result r = run_horde("check " + path);
   EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("Lua function at " + path + ":9: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Lua function at " + path + ":9 (signal demons.v.question.r): "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("attempt to perform arithmetic on a nil value"), std::string::npos) << r.out;
 }
 
