@@ -89,7 +89,10 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
     {"diff",
      "  diff A B [overrides]             key-by-key difference of two resolved configs (files or run folders);\n"
      "                         exits 0 when they are equal, 1 when they differ, 2 on bad input (as diff(1))\n"},
-    {"list", "  list [SECTION]                   registered learners, policies, functions, feature maps, environments\n"},
+    {"list", "  list [SECTION]                   registered learners, policies, functions, feature maps, environments,\n"
+             "                         and the run: keys (SECTION: learners, policies, questions, answers, features,\n"
+             "                         environments or run)\n"},
+    {"list", "  list keys CONFIG [overrides]     every key path of the resolved config (for completion and scripts)\n"},
     {"help", "  help [COMMAND]                   this text (COMMAND --help: that command's lines only)\n"},
     {"version", "  --version                        the program's version and the git commit it was built from\n"},
 };
@@ -214,7 +217,10 @@ CommandLine parse_command_line(int argc, char** argv) {
     throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));
   if (c.command == "diff" && c.positional.size() != 2)
     throw UsageError("diff: expected two CONFIG files, got " + std::to_string(c.positional.size()));
-  if (c.command == "list" && c.positional.size() > 1) throw UsageError("list: expected at most one SECTION");
+  const bool list_keys = c.command == "list" && !c.positional.empty() && c.positional[0] == "keys";
+  if (list_keys && c.positional.size() != 2) throw UsageError("list keys: expected one CONFIG file");
+  if (c.command == "list" && !list_keys && (c.positional.size() > 1 || !c.overrides.empty()))
+    throw UsageError("list: expected at most one SECTION");
   if (!c.out.empty() && !c.resume.empty()) throw UsageError("--out and --resume exclude each other");
   if (c.provenance && c.command != "print-config") throw UsageError("--provenance goes with print-config");
   return c;

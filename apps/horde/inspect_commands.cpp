@@ -1,4 +1,4 @@
-// horde check, print-config, diff and list: commands that read configs and registries and
+// horde check, print-config and diff: commands that read configs and registries and
 // write nothing but their output.
 #include <filesystem>
 #include <iomanip>
@@ -6,13 +6,11 @@
 #include <map>
 #include <sstream>
 
-#include "answers/answer_functions.h"
 #include "apps/horde/commands.h"
 #include "apps/horde/load_horde.h"
 #include "core/horde/builders.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/spec_diff.h"
-#include "questions/question_functions.h"
 #include "soccer/soccer_roles.h"
 
 namespace horde {
@@ -28,52 +26,6 @@ std::string megabytes(double bytes) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1) << bytes / (1024.0 * 1024.0) << " MiB";
   return out.str();
-}
-
-const char* param_type(ParamSpec::Type t) {
-  switch (t) {
-    case ParamSpec::Type::number: return "number";
-    case ParamSpec::Type::integer: return "integer";
-    case ParamSpec::Type::boolean: return "boolean";
-    case ParamSpec::Type::text: return "string";
-    case ParamSpec::Type::signal: return "signal";
-    case ParamSpec::Type::numbers: return "numbers";
-    case ParamSpec::Type::signals: return "signals";
-    case ParamSpec::Type::records: return "list of maps";
-    case ParamSpec::Type::record: return "map";
-    case ParamSpec::Type::texts: return "string or list";
-  }
-  return "?";
-}
-
-std::string value_text(const ParamValue& v) {
-  std::ostringstream out;
-  std::visit(
-      [&](const auto& x) {
-        using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) out << (x ? "true" : "false");
-        else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::string>) out << x;
-        else out << "[...]";
-      },
-      v);
-  return out.str();
-}
-
-template <class Builder>
-void list_table(const TypeTable<Builder>& table, const std::string& section, std::ostream& out) {
-  out << section << " (" << table.what() << " types):\n";
-  for (const auto& e : table.entries()) {
-    out << "  " << e.type << ": " << e.doc << "\n";
-    for (const auto& p : e.params) {
-      out << "      " << p.name << " (" << param_type(p.type);
-      if (p.required) out << ", required";
-      else if (p.fallback) out << ", default " << value_text(*p.fallback);
-      out << "): " << p.doc << "\n";
-      for (const auto& f : p.fields)
-        out << "          ." << f.name << " (" << param_type(f.type) << (f.required ? ", required" : "")
-            << "): " << f.doc << "\n";
-    }
-  }
 }
 
 // The series a soccer_roles config plays.
@@ -182,22 +134,6 @@ int diff_command(const CommandLine& c) {
   for (const auto& line : lines) std::cout << line << "\n";
   if (lines.empty()) std::cout << "no differences\n";
   return lines.empty() ? 0 : 1;  // as diff(1): 0 equal, 1 different, 2 bad input
-}
-
-int list_command(const CommandLine& c) {
-  const std::string section = c.positional.empty() ? "" : c.positional[0];
-  const std::vector<std::string> sections = {"learners", "policies", "questions", "answers", "features", "environments"};
-  if (!section.empty() && std::find(sections.begin(), sections.end(), section) == sections.end())
-    throw UsageError("list: unknown section '" + section +
-                     "' (expected learners, policies, questions, answers, features or environments)");
-  auto want = [&](const char* s) { return section.empty() || section == s; };
-  if (want("learners")) list_table(learner_types(), "learners", std::cout);
-  if (want("policies")) list_table(policy_types(), "policies (targets π and behaviours π_b)", std::cout);
-  if (want("questions")) list_table(question_functions(), "questions (γ, r, z)", std::cout);
-  if (want("answers")) list_table(answer_functions(), "answers (interest I, λ)", std::cout);
-  if (want("features")) list_table(feature_map_types(), "features (φ)", std::cout);
-  if (want("environments")) list_table(environment_types(), "environments", std::cout);
-  return 0;
 }
 
 }  // namespace horde

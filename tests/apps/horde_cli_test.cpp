@@ -194,8 +194,9 @@ TEST_F(HordeCli, VersionAndCommandHelp) {
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("  run --resume DIR"), std::string::npos) << run.out;
   EXPECT_EQ(run.out.find("  sweep "), std::string::npos) << run.out;
-  EXPECT_EQ(run_horde("help list").out, "usage:\n  list [SECTION]                   registered learners, policies, "
-                                         "functions, feature maps, environments\n");
+  EXPECT_EQ(run_horde("help list").out.rfind("usage:\n  list [SECTION]                   registered learners, policies, "
+                                               "functions, feature maps, environments,\n", 0),
+            0u);
   const Result all = run_horde("--help");
   EXPECT_NE(all.out.find("  sweep SWEEP.yaml"), std::string::npos) << all.out;
   EXPECT_NE(all.out.find("  run CONFIG"), std::string::npos) << all.out;
