@@ -19,7 +19,7 @@ target_link_libraries(horde-soccer-match PRIVATE horde_app)
 
 # Smoke tests of the examples' command lines (label "apps"): a short run prints its episodes
 # and summary; a bad flag exits with status 2 and the usage line.
-if(TARGET horde-example-mountain-car)
+if(HORDE_TESTS AND TARGET horde-example-mountain-car)
   add_test(NAME horde-example-mountain-car.runs COMMAND horde-example-mountain-car --episodes 3 --seed 2)
   set_tests_properties(horde-example-mountain-car.runs PROPERTIES LABELS apps
     PASS_REGULAR_EXPRESSION "episode 3: [0-9]+ steps.*summary: 3 episodes")

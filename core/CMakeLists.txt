@@ -4,7 +4,9 @@ horde_glob_sources(HORDE_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 
 foreach(variant horde_core horde_core_f64)
   add_library(${variant} STATIC ${HORDE_CORE_SOURCES})
-  target_include_directories(${variant} PUBLIC ${PROJECT_SOURCE_DIR})
+  # Sources include "core/...", "dsl/..." from the project root; installed, from include/horde.
+  target_include_directories(${variant} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/horde>)
   target_link_libraries(${variant} PUBLIC Eigen3::Eigen Threads::Threads)
 endforeach()
 target_compile_definitions(horde_core_f64 PUBLIC HORDE_REAL_DOUBLE=1)

@@ -10,8 +10,21 @@ if(NOT HORDE_CORE_ONLY)
   endforeach()
   # scripts/bench_targets.awk on fixed benchmark output: its table, exit statuses and messages.
   add_test(NAME scripts.bench_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_targets_test.sh)
+  # scripts/horde-completion.bash: completing real command lines in bash (COMP_WORDS, compgen).
+  add_test(NAME scripts.completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/completion_test.sh
+                                           $<TARGET_FILE:horde> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.completion PROPERTIES LABELS apps)
   # scripts/slurm_sweep.sh on a real one-node Slurm cluster started (and stopped) by the test;
   # skipped (exit 77) where Slurm cannot be installed or HORDE_SKIP_SLURM is set.
   add_test(NAME scripts.slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep_test.sh $<TARGET_FILE:horde>)
   set_tests_properties(scripts.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS apps)
 endif()
+
+# The installed package: cmake --install into build/install-test, then tests/install/ built
+# against it with find_package(Horde) and run (about 20 s: one small program compiled).
+if(NOT HORDE_CORE_ONLY)
+  add_test(NAME install.find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(install.find_package PROPERTIES LABELS apps TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
