@@ -9,5 +9,6 @@
 # environment.opponents=scram_team, --threads 2, --out DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh build
+# Only what the run needs: its packages and the horde target (no tests, benchmarks, Chromium).
+scripts/setup.sh --main build
 exec build/apps/horde run configs/soccer/horde_3v3.yaml run.plot=true "$@"

@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-scripts/setup.sh build
+# Tests and benchmarks on, even when scripts/run.sh configured build/ without them.
+scripts/setup.sh build -DBUILD_TESTING=ON -DHORDE_BUILD_BENCH=ON
 (cd build && ctest --output-on-failure -j "$jobs" --timeout 600)
 
 scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DHORDE_SANITIZE=ON -DHORDE_CORE_ONLY=ON
