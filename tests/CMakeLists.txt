@@ -28,3 +28,11 @@ if(NOT HORDE_CORE_ONLY)
   set_tests_properties(install.find_package PROPERTIES LABELS apps TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
+# The docs work as written: every command of README.md, docs/TUTORIAL.md, dsl/README.md and
+# soccer/README.md, run from a fresh project-root folder (about a minute).
+if(NOT HORDE_CORE_ONLY)
+  add_test(NAME docs.commands
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:horde> $<TARGET_FILE:horde-soccer-match>)
+  set_tests_properties(docs.commands PROPERTIES LABELS apps TIMEOUT 300)
+endif()
