@@ -35,4 +35,9 @@ if(NOT HORDE_CORE_ONLY)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:horde> $<TARGET_FILE:horde-soccer-match>)
   set_tests_properties(docs.commands PROPERTIES LABELS apps TIMEOUT 300)
+  # ... and that test can fail: every defect of tests/docs/data/broken.md is reported.
+  add_test(NAME docs.commands_report_defects
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_failures_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:horde> $<TARGET_FILE:horde-soccer-match>)
+  set_tests_properties(docs.commands_report_defects PROPERTIES LABELS apps)
 endif()
