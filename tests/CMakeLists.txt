@@ -21,11 +21,11 @@ if(NOT HORDE_CORE_ONLY)
 endif()
 
 # The installed package: cmake --install into build/install-test, then tests/install/ built
-# against it with find_package(Horde) and run (about 20 s: one small program compiled).
+# against it with find_package(Horde) and run (about 5 s with ccache, 20 s without: one small program compiled, twice).
 if(NOT HORDE_CORE_ONLY)
   add_test(NAME install.find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-  set_tests_properties(install.find_package PROPERTIES LABELS apps TIMEOUT 300 RUN_SERIAL TRUE)
+  set_tests_properties(install.find_package PROPERTIES LABELS apps TIMEOUT 300)
 endif()
 
 # The docs work as written: every command of README.md, docs/TUTORIAL.md, dsl/README.md and
