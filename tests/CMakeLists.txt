@@ -21,7 +21,8 @@ if(NOT HORDE_CORE_ONLY)
 endif()
 
 # The installed package: cmake --install into build/install-test, then tests/install/ built
-# against it with find_package(Horde) and run (about 5 s with ccache, 20 s without: one small program compiled, twice).
+# against it with find_package(Horde) and run (about 5 s with ccache, 10 s without, loaded:
+# two small programs compiled).
 if(NOT HORDE_CORE_ONLY)
   add_test(NAME install.find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
