@@ -341,6 +341,10 @@ int run_command(const CommandLine& c) {
   if (c.threads) run.threads = *c.threads;
   if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(loaded.compiled.environment.get()))
     return run_role_series(c, loaded, run, *soccer);
+  if (loaded.compiled.environment->driven_from_outside())
+    throw UsageError(path + ": the '" + loaded.compiled.environment->name() +
+                     "' environment is driven from outside (Python: horde.Horde(horde.load(CONFIG)).start/step, "
+                     "python/README.md); `horde run` has no time steps to give it");
   require_checkpointable(run, *loaded.compiled.environment);
   const std::string yaml = print_yaml(loaded.config.spec);
   Session s{RunRecord(c.out, config_name(path), run.runs_folder), std::move(loaded), run, hash_name(yaml),

@@ -52,6 +52,9 @@ class Environment {
   // True when a config may declare no demon (the environment then plays on its own, e.g. a
   // fixed soccer strategy): such a config compiles to no model.
   virtual bool plays_without_demons() const noexcept { return false; }
+  // True when its time steps come from outside (the external environment): reset() and step()
+  // throw, and a Horde built without an environment is fed through begin() and step(ts).
+  virtual bool driven_from_outside() const noexcept { return false; }
 
  protected:
   // What one transition produced, besides the observation the subclass wrote.

@@ -48,7 +48,8 @@ const LearnerTable& learner_types();
 // The policy types (targets and behaviours alike): uniform, fixed, constant_action, greedy,
 // epsilon_greedy, gibbs, perturbed_gibbs.
 const PolicyTable& policy_types();
-// The built-in environments: random_walk, baird, mountain_car, continuous_grid_world (and
+// The built-in environments: random_walk, baird, mountain_car, continuous_grid_world, replay,
+// external (time steps fed from outside) (and
 // whatever else registers itself through register_environment before the first call).
 const EnvironmentTable& environment_types();
 // Adds an environment type (the soccer and replay environments register this way).

@@ -1,6 +1,7 @@
 // The environments a config's `environment: {type: ...}` may name.
 #include "core/environments/baird_counterexample.h"
 #include "core/environments/continuous_grid_world.h"
+#include "core/environments/external_environment.h"
 #include "core/environments/mountain_car.h"
 #include "core/environments/random_walk.h"
 #include "core/horde/builders.h"
@@ -58,6 +59,26 @@ EnvironmentTable& table() {
     e.add({"replay", "replays recorded experience (signals, actions, π_b) so demons learn offline", {file},
            [](const Params& p) -> std::unique_ptr<Environment> {
              return std::make_unique<ReplayEnvironment>(p.text("file"));
+           }});
+    ParamSpec signals = typed_param("signals", ParamSpec::Type::records,
+                                    "the observation's signals in slot order, each {name, min, max} (range optional)", true);
+    signals.fields = {typed_param("name", ParamSpec::Type::text, "the signal's name", true),
+                      number_param("min", "lowest value (with max: the declared range a tile coder may use)"),
+                      number_param("max", "highest value")};
+    e.add({"external", "time steps fed from outside (a Python simulator through horde.Horde.start/step); declares "
+                       "its signals and actions",
+           {signals, bounded(integer_param("actions", "discrete actions", 1), 1, std::nullopt)},
+           [](const Params& p) -> std::unique_ptr<Environment> {
+             ExternalOptions o;
+             for (const Params& s : p.records("signals")) {
+               ExternalSignal signal{s.text("name"), std::nullopt};
+               if (s.has("min") != s.has("max"))
+                 throw std::invalid_argument("signals: '" + signal.name + "': give both min and max, or neither");
+               if (s.has("min")) signal.range = SignalRange{s.number("min"), s.number("max")};
+               o.signals.push_back(std::move(signal));
+             }
+             o.actions = static_cast<std::size_t>(p.integer("actions"));
+             return std::make_unique<ExternalEnvironment>(o);
            }});
     return e;
   }();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "answers/answer_functions.h"
+#include "core/horde/builders.h"
 #include "questions/question_functions.h"
 
 namespace horde {
@@ -130,6 +131,39 @@ TEST(TypeTables, PoliciesAndEnvironmentsAreRegistered) {
   auto env = environment_types().at("mountain_car").build(mc);
   EXPECT_EQ(env->num_actions(), 3u);
   EXPECT_EQ(env->step_limit(), 500u);
+}
+
+// The external environment declares the signals and actions its params list; it has no
+// dynamics of its own, and a half-given range is refused by name.
+TEST(TypeTables, ExternalEnvironmentDeclaresItsSignalsAndRanges) {
+  Params x, v, p;
+  x.set("name", std::string("x"));
+  x.set("min", -2.0);
+  x.set("max", 2.0);
+  v.set("name", std::string("v"));
+  p.set("signals", std::vector<Params>{x, v});
+  p.set("actions", std::int64_t{3});
+  auto env = environment_types().at("external").build(p);
+  EXPECT_EQ(env->signals().names(), (std::vector<std::string>{"x", "v"}));
+  ASSERT_TRUE(env->signals().range(0).has_value());
+  EXPECT_EQ(env->signals().range(0)->min, -2.0);
+  EXPECT_EQ(env->signals().range(0)->max, 2.0);
+  EXPECT_FALSE(env->signals().range(1).has_value());
+  EXPECT_EQ(env->num_actions(), 3u);
+  EXPECT_TRUE(env->driven_from_outside());
+  EXPECT_THROW(env->reset(1), std::logic_error);
+
+  v.set("min", 0.5);
+  p.set("signals", std::vector<Params>{x, v});
+  try {
+    environment_types().at("external").build(p);
+    FAIL() << "a range without max was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "signals: 'v': give both min and max, or neither");
+  }
+  v.set("max", 0.5);
+  p.set("signals", std::vector<Params>{x, v});
+  EXPECT_THROW(environment_types().at("external").build(p), std::invalid_argument);  // min == max
 }
 
 }  // namespace
