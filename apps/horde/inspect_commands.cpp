@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "answers/answer_functions.h"
+#include "apps/horde/check_report.h"
 #include "apps/horde/commands.h"
 #include "apps/horde/load_horde.h"
 #include "core/horde/builders.h"
@@ -22,12 +23,6 @@ namespace {
 int report_errors(const LoadedHorde& loaded) {
   std::cerr << loaded.config.diagnostics.report();
   return 2;
-}
-
-std::string megabytes(double bytes) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << bytes / (1024.0 * 1024.0) << " MiB";
-  return out.str();
 }
 
 const char* param_type(ParamSpec::Type t) {
@@ -76,79 +71,12 @@ void list_table(const TypeTable<Builder>& table, const std::string& section, std
   }
 }
 
-// The series a soccer_roles config plays.
-void print_series(const soccer::SoccerRolesEnvironment& env) {
-  const soccer::RoleSeriesConfig& c = env.config();
-  std::cout << "series: " << c.games << " games, " << c.team_size << "v" << c.team_size << ", " << c.team
-            << " against ";
-  for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? ", " : "") << c.opponents[k];
-  if (c.opponents.size() > 1) std::cout << " (round robin by game)";
-  std::cout << "; " << env.state_variables() << " state variables";
-  if (c.learning()) std::cout << "; " << c.team_size - 1 << " learning agents, each its own Horde of the demons below";
-  std::cout << "\n";
-}
-
 }  // namespace
 
 int check_command(const CommandLine& c) {
   LoadedHorde loaded = load_horde(c.positional[0], c.overrides, true);
   if (!loaded.ok()) return report_errors(loaded);
-  const Environment& env = *loaded.compiled.environment;
-  std::cout << c.positional[0] << ": ok\n";
-  std::cout << "environment: " << env.name() << " (" << env.signals().size() << " signals, " << env.num_actions()
-            << " actions)\n";
-  const auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(&env);
-  if (soccer) print_series(*soccer);
-  if (!loaded.compiled.model) {
-    std::cout << "demons: none (the environment plays on its own)\n";
-    return 0;
-  }
-  const HordeModel& m = *loaded.compiled.model;
-  std::cout << "signals: " << m.signal_names().size() << " (" << loaded.compiled.derived_signals
-            << " derived from function slots, each computed once per step)\n";
-  std::cout << "feature maps: " << m.feature_maps().size() << "\n";
-  for (const auto& f : m.feature_maps())
-    std::cout << "  " << f.name << ": " << f.map->max_active() << " active of " << f.map->memory() << "\n";
-  std::map<std::string, int> kinds;
-  for (const auto& d : m.demons()) ++kinds[learner_kind_name(d.decl.learner)];
-  std::cout << "demons: " << m.demons().size() << " (";
-  bool first = true;
-  for (const auto& [k, n] : kinds) {
-    std::cout << (first ? "" : ", ") << n << " " << k;
-    first = false;
-  }
-  std::cout << ")\n";
-  double bytes = 0;
-  std::cout << "banks: " << m.banks().size() << "\n";
-  for (std::size_t b = 0; b < m.banks().size(); ++b) {
-    const CompiledBank& bank = m.banks()[b];
-    const double rows = m.feature_maps()[bank.features].map->memory();
-    const double arrays = bank.kind == PredictionKind::gtd ? 2 : 1;
-    const double reserved = rows * static_cast<double>(bank.demons.size()) * sizeof(Real) * arrays;
-    bytes += reserved;
-    std::cout << "  bank " << b << ": " << bank.demons.size() << " "
-              << (bank.kind == PredictionKind::gtd ? "gtd" : bank.kind == PredictionKind::td ? "td" : "emphatic_td")
-              << " demons over '" << m.feature_maps()[bank.features].name << "', " << bank.columns.size()
-              << " trace column(s), weights " << megabytes(reserved) << " reserved (resident only where touched)\n";
-  }
-  for (Index id : m.solo_demons()) {
-    const CompiledDemon& d = m.demons()[id];
-    const double rows = m.feature_maps()[d.features].map->memory();
-    const double per_action = d.decl.learner == LearnerKind::off_pac ? 1 : static_cast<double>(m.actions());
-    const double arrays = d.decl.learner == LearnerKind::off_pac ? 2 + static_cast<double>(m.actions()) : 2;
-    const double b = rows * per_action * arrays * sizeof(Real);
-    bytes += b;
-    std::cout << "  solo " << learner_kind_name(d.decl.learner) << " demon '" << d.decl.name << "': " << megabytes(b)
-              << "\n";
-  }
-  std::cout << "policies: " << m.policies().size() << ", behaviour '" << m.policies()[m.behaviour()].decl.name
-            << "'\n";
-  std::cout << "weight memory: " << megabytes(bytes) << " reserved";
-  if (soccer) {
-    const int agents = soccer->config().team_size - 1;
-    std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";
-  }
-  std::cout << "\n";
+  write_check_report(c.positional[0], loaded, std::cout);
   return 0;
 }
 

@@ -7,7 +7,10 @@
 
 namespace horde {
 
-LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& overrides, bool compile) {
+namespace {
+
+// The standard registries plus the environment's signal names, so that signal references are checked.
+LoadOptions horde_load_options() {
   soccer::register_soccer_environments();  // the app's environments beside core's
   LoadOptions options;
   options.registries = standard_registries();
@@ -20,9 +23,24 @@ LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& 
     names.push_back("discount");
     return names;
   };
-  LoadedHorde out{load_config(path, overrides, options), {}};
+  return options;
+}
+
+LoadedHorde compiled_if_asked(LoadedConfig config, bool compile) {
+  LoadedHorde out{std::move(config), {}};
   if (compile && out.config.ok()) out.compiled = compile_horde(out.config.spec, out.config.lua, out.config.diagnostics);
   return out;
+}
+
+}  // namespace
+
+LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& overrides, bool compile) {
+  return compiled_if_asked(load_config(path, overrides, horde_load_options()), compile);
+}
+
+LoadedHorde load_horde_text(std::string_view text, const std::string& path, const std::vector<std::string>& overrides,
+                            bool compile) {
+  return compiled_if_asked(load_config_text(text, path, overrides, horde_load_options()), compile);
 }
 
 std::string config_name(const std::string& path) { return std::filesystem::path(path).stem().string(); }

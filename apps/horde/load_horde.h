@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dsl/compile_horde.h"
@@ -19,6 +20,9 @@ struct LoadedHorde {
 
 // Loads (and with `compile`, compiles) `path` with `overrides`.
 LoadedHorde load_horde(const std::string& path, const std::vector<std::string>& overrides, bool compile);
+// The same for a config given as text; `path` names it in messages and locates its includes.
+LoadedHorde load_horde_text(std::string_view text, const std::string& path, const std::vector<std::string>& overrides,
+                            bool compile);
 
 // The config's name for run folders: the file name without its extension.
 std::string config_name(const std::string& path);
