@@ -492,6 +492,28 @@ Real Horde::weight(Index demon, std::size_t i) const {
   return w[i];
 }
 
+std::size_t Horde::weight_size(Index demon) const { return weight_memory(model_, model_.demons()[demon]); }
+
+std::span<const Real> Horde::solo_weights(Index demon) const {
+  const CompiledDemon& d = model_.demons()[demon];
+  if (d.bank != kNone) return {};
+  const Solo& solo = *solos_[d.slot];
+  return solo.gq ? solo.gq->weights() : solo.greedy ? solo.greedy->weights() : solo.off_pac->critic_weights();
+}
+
+void Horde::copy_weights(Index demon, std::span<Real> out) const {
+  const CompiledDemon& d = model_.demons()[demon];
+  if (out.size() != weight_size(demon))
+    throw std::invalid_argument("Horde::copy_weights: " + std::to_string(out.size()) + " values for a weight vector of " +
+                                std::to_string(weight_size(demon)));
+  if (d.bank == kNone) {
+    const std::span<const Real> w = solo_weights(demon);
+    std::copy(w.begin(), w.end(), out.begin());
+    return;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = banks_[d.bank]->weight(i, d.slot);
+}
+
 // ---- checkpoints ----
 
 namespace {

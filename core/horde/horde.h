@@ -93,6 +93,14 @@ class Horde {
   // The demon's weight i: v_i, θ_i of action values (interleaved, i = feature·A + action), or
   // off_pac's critic v_i. For inspection and tests (a solo demon's read costs O(trace)).
   Real weight(Index demon, std::size_t i) const;
+  std::size_t weight_size(Index demon) const;  // length of the demon's weight vector (the i of weight())
+  // A solo demon's weights in place (gq, greedy_gq: θ interleaved as in weight(); off_pac: the
+  // critic's v), deferred updates applied by this call; empty for a bank demon. The span stays
+  // valid for the Horde's life; its values lag the truth after later steps until called again.
+  std::span<const Real> solo_weights(Index demon) const;
+  // Every weight of a demon into out (weight_size() values): a bank's true weights, which its
+  // lazy layout does not store in one place (O(weight size)).
+  void copy_weights(Index demon, std::span<Real> out) const;
   const HordeModel& model() const noexcept { return model_; }
   std::size_t threads() const noexcept { return pool_.threads(); }
   std::size_t bank_parts(std::size_t bank) const { return chunks_.at(bank); }  // demon ranges run in parallel
