@@ -42,6 +42,7 @@ if(NOT HORDE_CORE_ONLY)
   add_subdirectory(dsl)
   add_subdirectory(soccer)
   add_subdirectory(apps)
+  add_subdirectory(python)  # `import horde`, when pybind11 and the Python headers are found
   if(HORDE_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)

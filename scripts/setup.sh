@@ -11,7 +11,9 @@ shift || true
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libyaml-cpp-dev liblua5.4-dev chromium gnuplot-nox
-          nlohmann-json3-dev libsqlite3-dev)
+          nlohmann-json3-dev libsqlite3-dev
+          python3-dev python3-pybind11 python3-numpy python3-pandas python3-yaml python3-pytest
+          python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
