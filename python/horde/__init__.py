@@ -9,12 +9,13 @@ import os as _os
 
 from ._horde import CheckpointError, DivergenceError, ExperienceError, Horde, Model
 from ._horde import _load
+from .drive import drive
 from .experience import Experience, read_experience, write_experience
 from .run_reader import Run, read_run
 
 __all__ = [
     "CheckpointError", "ConfigError", "DivergenceError", "Experience", "ExperienceError", "Horde", "Model",
-    "Run", "load", "read_experience", "read_run", "write_experience",
+    "Run", "drive", "load", "read_experience", "read_run", "write_experience",
 ]
 
 

@@ -52,8 +52,7 @@ def test_the_lua_cumulant_runs_each_step():
     h.step([0.5, 0.05], reward=-0.01)
     values = dict(zip(model.signals, h.signals))
     assert values["x"] == 0.5 and values["v"] == 0.05 and values["reward"] == -0.01
-    lua = [name for name in model.signals if name not in ("x", "v", "reward", "discount")]
-    assert 1.0 in [values[name] for name in lua]  # s.x * 2
+    assert values["demons.x_soon.question.r"] == 1.0  # the Lua cumulant s.x * 2
 
 
 def test_python_written_experience_is_the_recorded_file_byte_for_byte(tmp_path):
@@ -93,7 +92,7 @@ def test_misuse_is_refused_with_a_clear_message():
     h = horde.Horde(model)
     with pytest.raises(RuntimeError, match="call start"):
         h.step([0.0, 0.0], reward=1.0)
-    with pytest.raises(ValueError, match="2 signals, the model was compiled for 2|3 signals, the model was compiled for 2"):
+    with pytest.raises(ValueError, match="a time step of 3 signals, the model was compiled for 2"):
         h.start([0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="flat vector"):
         h.start([[0.0, 0.0]])
@@ -113,3 +112,45 @@ def test_a_truncated_step_closes_the_episode_without_terminal():
     assert h.step([0.1, 0.0], reward=0.0, truncated=True) == -1
     assert not h.in_episode and h.episodes == 1
     assert h.start([0.0, 0.0]) in (0, 1, 2)
+
+
+class GymLine:
+    """Line with the Gymnasium API: reset() -> (obs, info), step() -> 5-tuple, float32 observations."""
+
+    def __init__(self):
+        self.line = Line()
+
+    def reset(self, seed=None):
+        return np.asarray(self.line.reset(), dtype=np.float32), {}
+
+    def step(self, action):
+        obs, reward, terminal, truncated = self.line.step(action)
+        return np.asarray(obs, dtype=np.float32), reward, terminal, truncated, {}
+
+
+def test_drive_plays_a_gymnasium_style_env_as_the_manual_loop_does():
+    model = horde.load(EXTERNAL_CONFIG, name="line.yaml")
+    by_hand = horde.Horde(model)
+    env = GymLine()
+    lengths = []
+    for _ in range(4):
+        obs, _ = env.reset()
+        a = by_hand.start(obs.astype(np.float64))
+        steps = 0
+        while a >= 0:
+            obs, reward, terminated, truncated, _ = env.step(a)
+            a = by_hand.step(obs.astype(np.float64), reward=reward, terminal=terminated, truncated=truncated)
+            steps += 1
+        lengths.append(steps)
+    driven = horde.Horde(model)
+    results = horde.drive(driven, GymLine(), episodes=4)
+    assert [steps for steps, _ in results] == lengths
+    assert driven.episodes == 4 and np.array_equal(driven.predictions, by_hand.predictions)
+    assert all(steps <= 60 for steps in lengths)
+
+
+def test_divergence_raises_naming_the_demon_and_its_line():
+    h = horde.Horde(horde.load("configs/examples/baird.yaml"))
+    with pytest.raises(horde.DivergenceError, match=r"demon 'semi_gradient_td' \(declared at "
+                                                    r"configs/examples/baird.yaml:32:5\) diverged at step"):
+        h.run(steps=100000)
