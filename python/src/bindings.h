@@ -57,7 +57,7 @@ class PyHorde {
   // The transition into `obs`; returns A_{t+1}, or -1 when the step ended the episode.
   long step(py::array_t<double, py::array::c_style | py::array::forcecast> obs, double reward, bool terminal,
             bool truncated, std::optional<double> discount);
-  // The C++ loop over a whole stream (benchmarks): start(obs[0]), then step(obs[k], rewards[k], terminals[k]).
+  // The C++ loop over a whole stream (benchmarks): start(obs[0]), then mid steps step(obs[k], rewards[k]).
   std::uint64_t drive(py::array_t<double, py::array::c_style | py::array::forcecast> obs,
                       py::array_t<double, py::array::c_style | py::array::forcecast> rewards);
 
@@ -81,6 +81,9 @@ class PyHorde {
 
  private:
   std::unique_lock<std::mutex> lua_lock();  // held while C++ may call the config's Lua functions
+  // Claims the Horde for one call (run, start, step, save, weights, signals, policy): std::logic_error naming
+  // `what` when another Python thread is inside one (its GIL released), instead of a data race.
+  std::unique_lock<std::mutex> claim(const char* what) const;
   void check_external(const char* what) const;  // std::logic_error unless the environment is external
   TimeStep time_step(const py::array_t<double, py::array::c_style | py::array::forcecast>& obs, StepType type,
                      double reward, double discount) const;
@@ -91,6 +94,7 @@ class PyHorde {
   std::uint64_t seed_;
   std::unique_ptr<Horde> horde_;
   std::unique_ptr<ExperienceWriter> experience_;  // null unless recording
+  mutable std::mutex busy_;            // held by the call that is using the Horde (claim())
   std::atomic<bool> stop_ = false;     // set by request_stop()
   std::atomic<bool> running_ = false;  // inside run() with the GIL released
   bool replay_ended_ = false;          // a replay environment ran out of recorded steps

@@ -60,6 +60,14 @@ std::unique_lock<std::mutex> PyHorde::lua_lock() {
   return model_->has_lua() ? std::unique_lock<std::mutex>(model_->lua_mutex) : std::unique_lock<std::mutex>();
 }
 
+std::unique_lock<std::mutex> PyHorde::claim(const char* what) const {
+  std::unique_lock<std::mutex> lock(busy_, std::try_to_lock);
+  if (!lock.owns_lock())
+    throw std::logic_error(std::string("Horde.") + what + ": the Horde is in use by another thread (run() there has "
+                           "not returned; h.stop() makes it return)");
+  return lock;
+}
+
 void PyHorde::check_external(const char* what) const {
   if (environment_)
     throw std::logic_error(std::string("Horde.") + what + ": this Horde steps its own '" + environment_->name() +
@@ -87,6 +95,7 @@ std::uint64_t PyHorde::run(std::optional<std::uint64_t> steps, std::optional<std
       throw std::invalid_argument("Horde.run: no limit: pass steps= or episodes=, or set run.steps in the config");
   }
   if (replay_ended_) return 0;
+  auto busy = claim("run");
   {
     py::gil_scoped_release release;
     auto lock = lua_lock();
@@ -137,6 +146,7 @@ TimeStep PyHorde::time_step(const Observation& obs, StepType type, double reward
 Index PyHorde::start(Observation obs) {
   check_external("start");
   const TimeStep ts = time_step(obs, StepType::first, 0, 1);
+  auto busy = claim("start");
   py::gil_scoped_release release;
   auto lock = lua_lock();
   horde_->begin(ts);
@@ -146,6 +156,7 @@ Index PyHorde::start(Observation obs) {
 
 long PyHorde::step(Observation obs, double reward, bool terminal, bool truncated, std::optional<double> discount) {
   check_external("step");
+  auto busy = claim("step");
   if (!horde_->in_episode())
     throw std::logic_error("Horde.step: no episode is open: call start(obs) first (and again after a terminal or "
                            "truncated step)");
@@ -170,6 +181,7 @@ std::uint64_t PyHorde::drive(Observation obs, Observation rewards) {
   const std::size_t steps = static_cast<std::size_t>(obs.shape(0));
   const double* o = obs.data();
   const double* r = rewards.data();
+  auto busy = claim("_drive");
   py::gil_scoped_release release;
   auto lock = lua_lock();
   TimeStep ts;
@@ -193,6 +205,7 @@ py::array PyHorde::report_view(py::handle owner, std::size_t offset) const {
 
 py::array PyHorde::weights(py::handle owner, const py::handle& name) const {
   const Index d = model_->demon(name);
+  auto busy = claim("weights");
   const CompiledDemon& demon = model_->model().demons()[d];
   const std::span<const Real> solo = horde_->solo_weights(d);
   if (!solo.empty()) {
@@ -209,6 +222,7 @@ py::array PyHorde::weights(py::handle owner, const py::handle& name) const {
 }
 
 py::array PyHorde::signals() const {
+  auto busy = claim("signals");
   const std::span<const double> s = horde_->signals();
   py::array_t<double> out(s.size());
   std::copy(s.begin(), s.end(), out.mutable_data());
@@ -218,6 +232,7 @@ py::array PyHorde::signals() const {
 py::array PyHorde::policy(const py::handle& name) const {
   const auto& policies = model_->model().policies();
   const std::string wanted = name.cast<std::string>();
+  auto busy = claim("policy");
   for (std::size_t p = 0; p < policies.size(); ++p) {
     if (policies[p].decl.name != wanted) continue;
     const std::span<const Real> probs = horde_->policy(static_cast<Index>(p));
@@ -229,6 +244,7 @@ py::array PyHorde::policy(const py::handle& name) const {
 }
 
 void PyHorde::save(const std::filesystem::path& path) const {
+  auto busy = claim("save");
   StateWriter out(path, model_->config_hash);
   out.section("python");
   out.io(seed_);

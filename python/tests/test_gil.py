@@ -3,11 +3,13 @@
 import threading
 import time
 
+import pytest
+
 import horde
 from conftest import ROOT
 
 
-def test_another_thread_runs_python_during_run_and_stops_it():
+def test_another_thread_runs_python_during_run_and_stops_it(tmp_path):
     h = horde.Horde(horde.load(ROOT / "configs/examples/random_walk.yaml"))
     done = {}
 
@@ -21,6 +23,8 @@ def test_another_thread_runs_python_during_run_and_stops_it():
     # run() to have let go of the GIL.
     while not h.running:
         time.sleep(0.001)
+    with pytest.raises(RuntimeError, match="Horde.save: the Horde is in use by another thread"):
+        h.save(tmp_path / "unused.ckpt")
     h.stop()
     worker.join(timeout=120)
     assert not worker.is_alive()
