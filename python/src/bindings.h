@@ -24,6 +24,10 @@ namespace horde::python {
 
 namespace py = pybind11;
 
+// An observation (or a stream of them) as C++ reads it: float64, contiguous; a float64 numpy
+// array passes without a copy, anything else (a list, float32) is converted.
+using Observation = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 // A config that loaded and compiled: immutable once made; Hordes share it.
 struct LoadedModel {
   LoadedHorde loaded;  // resolved spec, diagnostics, compiled environment (its declaration) and model
@@ -50,19 +54,18 @@ class PyHorde {
   // config's run.steps / run.episodes totals), GIL released; returns the transitions made.
   std::uint64_t run(std::optional<std::uint64_t> steps, std::optional<std::uint64_t> episodes);
   void request_stop() noexcept { stop_ = true; }  // from another Python thread: run() returns soon
-  bool running() const noexcept { return running_; }
+  bool running() const noexcept { return running_; }  // inside run() (the GIL released)
 
   // Driven from Python (external environments): opens an episode at `obs`; returns A_0.
-  Index start(py::array_t<double, py::array::c_style | py::array::forcecast> obs);
+  Index start(Observation obs);
   // The transition into `obs`; returns A_{t+1}, or -1 when the step ended the episode.
-  long step(py::array_t<double, py::array::c_style | py::array::forcecast> obs, double reward, bool terminal,
-            bool truncated, std::optional<double> discount);
+  long step(Observation obs, double reward, bool terminal, bool truncated, std::optional<double> discount);
   // The C++ loop over a whole stream (benchmarks): start(obs[0]), then mid steps step(obs[k], rewards[k]).
-  std::uint64_t drive(py::array_t<double, py::array::c_style | py::array::forcecast> obs,
-                      py::array_t<double, py::array::c_style | py::array::forcecast> rewards);
+  std::uint64_t drive(Observation obs, Observation rewards);
 
   // Results: views of every demon's last report (prediction, td_error, ude, rupee).
   py::array report_view(py::handle owner, std::size_t offset) const;
+  // A demon's weights: a read-only view (owned by `owner`) for solo learners, a copy for bank demons.
   py::array weights(py::handle owner, const py::handle& demon) const;
   py::array signals() const;                      // every signal slot at S_t (a copy)
   py::array policy(const py::handle& name) const;  // π(·|S_t) of a named policy (a copy)
@@ -73,10 +76,10 @@ class PyHorde {
                                        std::optional<std::size_t> threads);
   void flush();  // the experience file's buffered bytes to disk
 
-  const Horde& horde() const { return *horde_; }
-  const LoadedModel& model() const { return *model_; }
-  std::shared_ptr<LoadedModel> shared_model() const { return model_; }
-  std::uint64_t seed() const noexcept { return seed_; }
+  const Horde& horde() const { return *horde_; }                         // the C++ Horde
+  const LoadedModel& model() const { return *model_; }                   // the model it runs
+  std::shared_ptr<LoadedModel> shared_model() const { return model_; }   // the same, for Python
+  std::uint64_t seed() const noexcept { return seed_; }                  // the run seed
   bool replay_ended() const noexcept { return replay_ended_; }  // run() stopped at the recording's end
 
  private:
@@ -85,14 +88,13 @@ class PyHorde {
   // `what` when another Python thread is inside one (its GIL released), instead of a data race.
   std::unique_lock<std::mutex> claim(const char* what) const;
   void check_external(const char* what) const;  // std::logic_error unless the environment is external
-  TimeStep time_step(const py::array_t<double, py::array::c_style | py::array::forcecast>& obs, StepType type,
-                     double reward, double discount) const;
+  TimeStep time_step(const Observation& obs, StepType type, double reward, double discount) const;
   void record();  // the experience file, if any, after begin() / step()
 
-  std::shared_ptr<LoadedModel> model_;
+  std::shared_ptr<LoadedModel> model_;        // shared by every Horde of the model
   std::unique_ptr<Environment> environment_;  // null when driven from Python
-  std::uint64_t seed_;
-  std::unique_ptr<Horde> horde_;
+  std::uint64_t seed_;                        // names every random stream
+  std::unique_ptr<Horde> horde_;              // the per-run state
   std::unique_ptr<ExperienceWriter> experience_;  // null unless recording
   mutable std::mutex busy_;            // held by the call that is using the Horde (claim())
   std::atomic<bool> stop_ = false;     // set by request_stop()

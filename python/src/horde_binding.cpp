@@ -15,8 +15,6 @@
 namespace horde::python {
 namespace {
 
-using Observation = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 bool wants_rupee(const RunSettings& run) {
   return std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end();
 }
