@@ -104,3 +104,4 @@ def test_the_horde_cli_cannot_run_an_external_environment(cli, tmp_path):
     out = run_cli(cli, "run", str(path), "run.steps=10", "--out", str(tmp_path / "run"), "--quiet")
     assert out.returncode == 2
     assert "driven from outside" in out.stderr
+    assert not (tmp_path / "run").exists()  # bad input makes no run folder
