@@ -160,3 +160,15 @@ demons:
     h = horde.Horde(model)
     assert h.run(steps=1000) == 50 and h.replay_ended
     assert h.weights("v")[0] == pytest.approx(2.0 * (1 - 0.5 ** 50))
+
+
+def test_a_soccer_series_reads_with_its_games_and_baseline(cli, tmp_path):
+    out = run_cli(cli, "run", "configs/soccer/greedy_gq_3v3.yaml", "environment.games=2", "run.compare_with=hand_tuned",
+                  "--out", str(tmp_path / "series"), "--quiet")
+    assert out.returncode == 0, out.stderr
+    run = horde.read_run(tmp_path / "series")
+    assert run.config["environment"]["type"] == "soccer_roles"
+    assert run.demons == ["agent1.roles", "agent2.roles"]  # each learning agent's role demon
+    assert run.games["game"].tolist() == [0, 1] and len(run.baseline) == 2
+    assert {"goals_for", "opponent", "decisions"} <= set(run.games.columns)
+    assert run.wide("prediction").shape == (2, 2)
