@@ -40,6 +40,8 @@ def load(path_or_text, overrides=(), name="<text>"):
     recognised by a line break or a ``:`` (a path has neither); ``name`` names it in messages.
     Returns a Model; raises ConfigError listing every problem.
     """
+    if isinstance(overrides, (str, bytes)):
+        raise TypeError(f"overrides: expected a list of 'key=value' strings, got the string {overrides!r}")
     source = _os.fspath(path_or_text)
     is_text = "\n" in source or (":" in source and not _os.path.exists(source))
     model, report, diagnostics = _load(source, list(overrides), is_text, name)

@@ -344,7 +344,11 @@ void bind_horde(py::module_& m) {
       .def_property_readonly("seed", &PyHorde::seed)
       .def_property_readonly("threads", [](const PyHorde& self) { return self.horde().threads(); })
       .def_property_readonly("monitors_rupee", [](const PyHorde& self) { return self.horde().monitors_rupee(); })
-      .def_property_readonly("replay_ended", &PyHorde::replay_ended, "run() stopped at the end of a recording");
+      .def_property_readonly("replay_ended", &PyHorde::replay_ended, "run() stopped at the end of a recording")
+      .def("__repr__", [](const PyHorde& self) {
+        return "<horde.Horde of " + self.model().name + ": " + std::to_string(self.horde().steps()) + " steps, " +
+               std::to_string(self.horde().episodes()) + " episodes>";
+      });
 }
 
 }  // namespace horde::python

@@ -25,6 +25,11 @@ def test_overrides_apply_as_on_the_command_line():
     assert model.demons == ["v_target", "v_behaviour"]
 
 
+def test_overrides_given_as_one_string_are_refused():
+    with pytest.raises(TypeError, match="overrides: expected a list of 'key=value' strings, got the string 'run.seed=7'"):
+        horde.load(ROOT / "configs/examples/random_walk.yaml", "run.seed=7")
+
+
 def test_text_loads_and_declares_the_external_signals_with_ranges():
     model = horde.load(EXTERNAL_CONFIG, name="line.yaml")
     assert model.external and model.environment == "external"
