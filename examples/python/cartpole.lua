@@ -1,6 +1,7 @@
 -- The Horde of examples/python/cartpole.py: a Greedy-GQ(λ) controller that balances the pole,
 -- and 100 GTD(λ) predictions learned beside it, off-policy, from the controller's behaviour:
 -- 5 cumulants (each signal's magnitude, and the pole falling) × 5 timescales × 4 targets.
+-- One joint tile coder over the four signals (8 tilings of 6^4 tiles, hashed, plus bias).
 local signals = {"x", "x_dot", "theta", "theta_dot"}
 local ranges = {x = {-2.4, 2.4}, x_dot = {-3.0, 3.0}, theta = {-0.21, 0.21}, theta_dot = {-3.5, 3.5}}
 
