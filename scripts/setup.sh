@@ -21,9 +21,11 @@ shift || true
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libyaml-cpp-dev liblua5.4-dev gnuplot-nox
           nlohmann-json3-dev libsqlite3-dev)
-# What the tests, benchmarks, HTML replay test and man page need besides.
+# What the tests, benchmarks, HTML replay test, man page and Python module need besides.
 if ! $main_only; then
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium help2man)
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium help2man
+             python3-dev python3-pybind11 python3-numpy python3-pandas python3-yaml python3-pytest
+             python3-matplotlib)
 fi
 missing=()
 for p in "${packages[@]}"; do
