@@ -10,8 +10,35 @@ if(NOT HORDE_CORE_ONLY)
   endforeach()
   # scripts/bench_targets.awk on fixed benchmark output: its table, exit statuses and messages.
   add_test(NAME scripts.bench_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_targets_test.sh)
+  # scripts/horde-completion.bash: completing real command lines in bash (COMP_WORDS, compgen).
+  add_test(NAME scripts.completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/completion_test.sh
+                                           $<TARGET_FILE:horde> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scripts.completion PROPERTIES LABELS apps)
   # scripts/slurm_sweep.sh on a real one-node Slurm cluster started (and stopped) by the test;
   # skipped (exit 77) where Slurm cannot be installed or HORDE_SKIP_SLURM is set.
   add_test(NAME scripts.slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep_test.sh $<TARGET_FILE:horde>)
   set_tests_properties(scripts.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS apps)
+endif()
+
+# The installed package: cmake --install into build/install-test, then tests/install/ built
+# against it with find_package(Horde) and run (about 5 s with ccache, 10 s without, loaded:
+# two small programs compiled).
+if(NOT HORDE_CORE_ONLY)
+  add_test(NAME install.find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(install.find_package PROPERTIES LABELS apps TIMEOUT 300)
+endif()
+
+# The docs work as written: every command of README.md, docs/TUTORIAL.md, dsl/README.md and
+# soccer/README.md, run from a fresh project-root folder (about a minute).
+if(NOT HORDE_CORE_ONLY)
+  add_test(NAME docs.commands
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:horde> $<TARGET_FILE:horde-soccer-match>)
+  set_tests_properties(docs.commands PROPERTIES LABELS apps TIMEOUT 300)
+  # ... and that test can fail: every defect of tests/docs/data/broken.md is reported.
+  add_test(NAME docs.commands_report_defects
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands_failures_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:horde> $<TARGET_FILE:horde-soccer-match>)
+  set_tests_properties(docs.commands_report_defects PROPERTIES LABELS apps)
 endif()

@@ -1,4 +1,4 @@
-// horde check, print-config, diff and list: commands that read configs and registries and
+// horde check, print-config and diff: commands that read configs and registries and
 // write nothing but their output.
 #include <filesystem>
 #include <iomanip>
@@ -6,15 +6,13 @@
 #include <map>
 #include <sstream>
 
-#include "answers/answer_functions.h"
+#include "apps/horde/check_report.h"
 #include "apps/horde/commands.h"
 #include "apps/horde/sample_evaluation.h"
 #include "apps/horde/load_horde.h"
-#include "apps/horde/memory_estimate.h"
 #include "core/horde/builders.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/spec_diff.h"
-#include "questions/question_functions.h"
 #include "soccer/soccer_roles.h"
 
 namespace horde {
@@ -24,72 +22,6 @@ namespace {
 int report_errors(const LoadedHorde& loaded) {
   std::cerr << loaded.config.diagnostics.report();
   return 2;
-}
-
-std::string megabytes(double bytes) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << bytes / (1024.0 * 1024.0) << " MiB";
-  return out.str();
-}
-
-const char* param_type(ParamSpec::Type t) {
-  switch (t) {
-    case ParamSpec::Type::number: return "number";
-    case ParamSpec::Type::integer: return "integer";
-    case ParamSpec::Type::boolean: return "boolean";
-    case ParamSpec::Type::text: return "string";
-    case ParamSpec::Type::signal: return "signal";
-    case ParamSpec::Type::numbers: return "numbers";
-    case ParamSpec::Type::signals: return "signals";
-    case ParamSpec::Type::records: return "list of maps";
-    case ParamSpec::Type::record: return "map";
-    case ParamSpec::Type::texts: return "string or list";
-  }
-  return "?";
-}
-
-std::string value_text(const ParamValue& v) {
-  std::ostringstream out;
-  std::visit(
-      [&](const auto& x) {
-        using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) out << (x ? "true" : "false");
-        else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::string>) out << x;
-        else out << "[...]";
-      },
-      v);
-  return out.str();
-}
-
-template <class Builder>
-void list_table(const TypeTable<Builder>& table, const std::string& section, std::ostream& out) {
-  out << section << " (" << table.what() << " types):\n";
-  for (const auto& e : table.entries()) {
-    out << "  " << e.type << ": " << e.doc << "\n";
-    for (const auto& p : e.params) {
-      out << "      " << p.name << " (" << param_type(p.type);
-      if (p.required) out << ", required";
-      else if (p.fallback) out << ", default " << value_text(*p.fallback);
-      out << "): " << p.doc << "\n";
-      for (const auto& f : p.fields)
-        out << "          ." << f.name << " (" << param_type(f.type) << (f.required ? ", required" : "")
-            << "): " << f.doc << "\n";
-    }
-  }
-}
-
-// The series a soccer_roles config plays.
-void print_series(const soccer::SoccerRolesEnvironment& env) {
-  const soccer::RoleSeriesConfig& c = env.config();
-  std::cout << "series: " << c.games << " games, " << c.team_size << "v" << c.team_size << ", " << c.team
-            << " against ";
-  for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? ", " : "") << c.opponents[k];
-  if (c.opponents.size() > 1) std::cout << " (round robin by game)";
-  std::cout << "; " << env.state_variables() << " state variables";
-  if (c.learning())
-    std::cout << "; " << c.team_size - 1 << " learning agents, each its own Horde of the demons below"
-              << (c.parameter_sharing ? ", all updating one set of weights (parameter sharing)" : "");
-  std::cout << "\n";
 }
 
 }  // namespace
@@ -102,61 +34,7 @@ int check_command(const CommandLine& c) {
     for (const std::string& p : problems) std::cerr << c.positional[0] << ": error: on a sample state: " << p << "\n";
     if (!problems.empty()) return 2;
   }
-  const Environment& env = *loaded.compiled.environment;
-  std::cout << c.positional[0] << ": ok\n";
-  std::cout << "environment: " << env.name() << " (" << env.signals().size() << " signals, " << env.num_actions()
-            << " actions)\n";
-  const auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(&env);
-  if (soccer) print_series(*soccer);
-  if (!loaded.compiled.model) {
-    std::cout << "demons: none (the environment plays on its own)\n";
-    return 0;
-  }
-  const HordeModel& m = *loaded.compiled.model;
-  std::cout << "signals: " << m.signal_names().size() << " (" << loaded.compiled.derived_signals
-            << " derived from function slots, each computed once per step)\n";
-  std::cout << "feature maps: " << m.feature_maps().size() << "\n";
-  for (const auto& f : m.feature_maps())
-    std::cout << "  " << f.name << ": " << f.map->max_active() << " active of " << f.map->memory() << "\n";
-  std::map<std::string, int> kinds;
-  for (const auto& d : m.demons()) ++kinds[learner_kind_name(d.decl.learner)];
-  std::cout << "demons: " << m.demons().size() << " (";
-  bool first = true;
-  for (const auto& [k, n] : kinds) {
-    std::cout << (first ? "" : ", ") << n << " " << k;
-    first = false;
-  }
-  std::cout << ")\n";
-  double bytes = 0;
-  std::cout << "banks: " << m.banks().size() << "\n";
-  for (std::size_t b = 0; b < m.banks().size(); ++b) {
-    const CompiledBank& bank = m.banks()[b];
-    const double reserved = bank_bytes(m, b);
-    bytes += reserved;
-    std::cout << "  bank " << b << ": " << bank.demons.size() << " "
-              << (bank.kind == PredictionKind::gtd ? "gtd" : bank.kind == PredictionKind::td ? "td" : "emphatic_td")
-              << " demons over '" << m.feature_maps()[bank.features].name << "', " << bank.columns.size()
-              << " trace column(s), weights and traces " << megabytes(reserved)
-              << " reserved (resident only where touched)\n";
-  }
-  for (Index id : m.solo_demons()) {
-    const CompiledDemon& d = m.demons()[id];
-    const double b = solo_bytes(m, id);
-    bytes += b;
-    std::cout << "  solo " << learner_kind_name(d.decl.learner) << " demon '" << d.decl.name << "': " << megabytes(b)
-              << "\n";
-  }
-  std::cout << "policies: " << m.policies().size() << ", behaviour '" << m.policies()[m.behaviour()].decl.name
-            << "'\n";
-  std::cout << "weight memory: " << megabytes(bytes) << " reserved at most (weights and traces)";
-  if (soccer) {
-    const int agents = soccer->config().team_size - 1;
-    if (soccer->config().parameter_sharing)
-      std::cout << ", one set shared by the " << agents << " learning agents (parameter sharing)";
-    else
-      std::cout << " per learning agent, " << megabytes(bytes * agents) << " for the " << agents << " agents";
-  }
-  std::cout << "\n";
+  write_check_report(c.positional[0], loaded, std::cout);
   return 0;
 }
 
@@ -190,22 +68,6 @@ int diff_command(const CommandLine& c) {
   for (const auto& line : lines) std::cout << line << "\n";
   if (lines.empty()) std::cout << "no differences\n";
   return lines.empty() ? 0 : 1;  // as diff(1): 0 equal, 1 different, 2 bad input
-}
-
-int list_command(const CommandLine& c) {
-  const std::string section = c.positional.empty() ? "" : c.positional[0];
-  const std::vector<std::string> sections = {"learners", "policies", "questions", "answers", "features", "environments"};
-  if (!section.empty() && std::find(sections.begin(), sections.end(), section) == sections.end())
-    throw UsageError("list: unknown section '" + section +
-                     "' (expected learners, policies, questions, answers, features or environments)");
-  auto want = [&](const char* s) { return section.empty() || section == s; };
-  if (want("learners")) list_table(learner_types(), "learners", std::cout);
-  if (want("policies")) list_table(policy_types(), "policies (targets π and behaviours π_b)", std::cout);
-  if (want("questions")) list_table(question_functions(), "questions (γ, r, z)", std::cout);
-  if (want("answers")) list_table(answer_functions(), "answers (interest I, λ)", std::cout);
-  if (want("features")) list_table(feature_map_types(), "features (φ)", std::cout);
-  if (want("environments")) list_table(environment_types(), "environments", std::cout);
-  return 0;
 }
 
 }  // namespace horde
