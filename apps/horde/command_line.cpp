@@ -89,8 +89,10 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "  print-config CONFIG [overrides] [--provenance]\n"
      "                         the resolved config as canonical YAML (with the origin of every value)\n"},
     {"diff",
-     "  diff A B [overrides]             key-by-key difference of two resolved configs (files or run folders);\n"
-     "                         exits 0 when they are equal, 1 when they differ, 2 on bad input (as diff(1))\n"},
+     "  diff A B [overrides] [--side a|b] key-by-key difference of two resolved configs (files or run folders);\n"
+     "                         overrides apply to both sides, or to one with --side (what an override changes:\n"
+     "                         diff C C --side b key=value); exits 0 when equal, 1 when they differ, 2 on bad\n"
+     "                         input (as diff(1))\n"},
     {"list", "  list [SECTION]                   registered learners, policies, functions, feature maps, environments,\n"
              "                         and the run: keys (SECTION: learners, policies, questions, answers, features,\n"
              "                         environments or run)\n"},
@@ -180,6 +182,11 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.multirun = true;
     } else if (flag_is("--metric")) {
       c.metric = value("--metric");
+    } else if (flag_is("--side")) {
+      c.side = value("--side");
+      if (c.side != "a" && c.side != "b" && c.side != "both")
+        throw UsageError("--side: expected a, b or both (the side of `diff A B` the overrides apply to), got '" + c.side +
+                         "'");
     } else if (flag_is("--games")) {
       c.games = parse_count("--games", value("--games"));
     } else if (flag_is("--first-game")) {
@@ -224,6 +231,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";
   if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty()))
     throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));
+  if (c.side != "both" && c.command != "diff") throw UsageError("--side goes with diff");
   if (c.command == "diff" && c.positional.size() != 2)
     throw UsageError("diff: expected two CONFIG files, got " + std::to_string(c.positional.size()));
   const bool list_keys = c.command == "list" && !c.positional.empty() && c.positional[0] == "keys";

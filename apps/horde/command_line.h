@@ -30,6 +30,7 @@ struct CommandLine {
   std::optional<std::size_t> games;    // evaluate --games N
   std::optional<std::size_t> first_game;  // evaluate --first-game G
   std::string metric;                  // plot --metric NAME
+  std::string side = "both";           // diff --side a|b|both: which side the overrides apply to
   bool multirun = false;               // -m/--multirun: overrides may list values (a,b,c, range(), choice())
   std::optional<std::size_t> jobs;     // --jobs N: cells run at once (sweep; default: the cores)
   std::string emit;                    // --emit FILE: sweep writes its cell list there instead of running it

@@ -60,8 +60,9 @@ std::string diff_side(const std::string& path) {
 }  // namespace
 
 int diff_command(const CommandLine& c) {
-  LoadedHorde a = load_horde(diff_side(c.positional[0]), c.overrides, false);
-  LoadedHorde b = load_horde(diff_side(c.positional[1]), c.overrides, false);
+  const std::vector<std::string> none;
+  LoadedHorde a = load_horde(diff_side(c.positional[0]), c.side == "b" ? none : c.overrides, false);
+  LoadedHorde b = load_horde(diff_side(c.positional[1]), c.side == "a" ? none : c.overrides, false);
   if (!a.ok()) return report_errors(a);
   if (!b.ok()) return report_errors(b);
   const auto lines = diff_specs(a.config.spec, b.config.spec);

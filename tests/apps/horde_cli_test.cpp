@@ -182,6 +182,25 @@ TEST_F(HordeCli, DiffReadsRunFolders) {
   EXPECT_EQ(empty.out, "horde: error: " + at("empty") + ": a folder without config.yaml is not a run folder\n");
 }
 
+// Overrides apply to both sides of a diff, or to one with --side: what an override changes.
+TEST_F(HordeCli, DiffAppliesOverridesToOneSideWhenAsked) {
+  const std::string c = config("random_walk.yaml");
+  const Result both = run_horde("diff " + c + " " + c + " run.seed=5");
+  EXPECT_EQ(both.status, 0) << both.out;
+  const Result b = run_horde("diff " + c + " " + c + " run.seed=5 --side b");
+  EXPECT_EQ(b.status, 1) << b.out;
+  EXPECT_EQ(b.out, "~ run.seed: 1 -> 5\n");
+  const Result a = run_horde("diff " + c + " " + c + " run.seed=5 --side a");
+  EXPECT_EQ(a.status, 1) << a.out;
+  EXPECT_EQ(a.out, "~ run.seed: 5 -> 1\n");
+  const Result bad = run_horde("diff " + c + " " + c + " --side left");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--side: expected a, b or both"), std::string::npos) << bad.out;
+  const Result elsewhere = run_horde("check " + c + " --side b");
+  EXPECT_EQ(elsewhere.status, 2);
+  EXPECT_NE(elsewhere.out.find("--side goes with diff"), std::string::npos) << elsewhere.out;
+}
+
 TEST_F(HordeCli, VersionAndCommandHelp) {
   const Result version = run_horde("--version");
   EXPECT_EQ(version.status, 0);
