@@ -20,7 +20,8 @@
 // agents take their turns one after the other in slot order (whatever the thread count); a
 // turn starts by recomputing what the agent keeps over the weights (Horde::begin_turn: eᵀw
 // over the w the others changed) and ends by applying every update still pending in its lazy
-// trace (Horde::end_turn, O(|e|) per learner, small beside 100 simulator cycles), so that the
+// trace (Horde::end_turn, O(|e|) per learner; for a bank of predictions one eager pass over its
+// trace rows, the cost docs/PERFORMANCE.md measures), so that the
 // next agent reads exact weights, including this agent's update of the same decision point.
 // An agent's next action is chosen in its turn, after its own update and before the later
 // agents'. A checkpoint holds the shared weights with every agent's state (written by each
