@@ -49,6 +49,24 @@ bool parse_integer(std::string_view text, std::int64_t* out) {
   return true;
 }
 
+// (\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?: a decimal number without its sign.
+bool has_decimal_shape(std::string_view rest) {
+  std::size_t i = 0, mantissa_digits = 0;
+  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++mantissa_digits;
+  if (i < rest.size() && rest[i] == '.') {
+    ++i;
+    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++mantissa_digits;
+  }
+  if (mantissa_digits == 0) return false;
+  if (i < rest.size() && (rest[i] == 'e' || rest[i] == 'E')) {
+    ++i;
+    if (i < rest.size() && (rest[i] == '-' || rest[i] == '+')) ++i;
+    if (i == rest.size()) return false;
+    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i;
+  }
+  return i == rest.size();
+}
+
 // [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)? and the .inf/.nan spellings.
 bool parse_real(std::string_view text, double* out) {
   std::string_view rest = text;
@@ -65,20 +83,7 @@ bool parse_real(std::string_view text, double* out) {
     *out = std::numeric_limits<double>::quiet_NaN();
     return true;
   }
-  std::size_t i = 0, mantissa_digits = 0;
-  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++mantissa_digits;
-  if (i < rest.size() && rest[i] == '.') {
-    ++i;
-    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++mantissa_digits;
-  }
-  if (mantissa_digits == 0) return false;
-  if (i < rest.size() && (rest[i] == 'e' || rest[i] == 'E')) {
-    ++i;
-    if (i < rest.size() && (rest[i] == '-' || rest[i] == '+')) ++i;
-    if (i == rest.size()) return false;
-    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i;
-  }
-  if (i != rest.size()) return false;
+  if (!has_decimal_shape(rest)) return false;
   auto [end, error] = std::from_chars(text.data() + (text[0] == '+' ? 1 : 0), text.data() + text.size(), *out);
   return error == std::errc() && end == text.data() + text.size();
 }
@@ -99,20 +104,7 @@ Spec resolve_plain_scalar(const std::string& text, SourceLocation where) {
 bool is_out_of_range_number(std::string_view text) {
   std::string_view rest = text;
   if (!rest.empty() && (rest[0] == '-' || rest[0] == '+')) rest = rest.substr(1);
-  std::size_t i = 0, digits = 0;
-  while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++digits;
-  if (i < rest.size() && rest[i] == '.') {
-    ++i;
-    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < rest.size() && (rest[i] == 'e' || rest[i] == 'E')) {
-    ++i;
-    if (i < rest.size() && (rest[i] == '-' || rest[i] == '+')) ++i;
-    if (i == rest.size()) return false;
-    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i]))) ++i;
-  }
-  if (i != rest.size()) return false;
+  if (!has_decimal_shape(rest)) return false;
   std::int64_t integer = 0;
   double real = 0;
   return !parse_integer(text, &integer) && !parse_real(text, &real);

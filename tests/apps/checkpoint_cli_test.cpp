@@ -50,18 +50,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 // disk, sends `signal` and waits for it to end; returns its exit status (-signal if killed).
 int run_and_stop(const std::string& config_path, const std::vector<std::string>& args, const fs::path& out,
                  int signal) {
-  std::vector<std::string> argv = {HORDE_BINARY, "run", config_path, "--quiet", "--out", out.string()};
+  std::vector<std::string> argv = {"run", config_path, "--quiet", "--out", out.string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    std::vector<char*> raw;
-    for (auto& a : argv) raw.push_back(a.data());
-    raw.push_back(nullptr);
-    execv(raw[0], raw.data());
-    _exit(127);
-  }
+  const pid_t pid = horde::testing::start_horde(argv);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (!fs::exists(out / "checkpoint/state.bin") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::microseconds(200));

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace horde::testing {
 
@@ -28,6 +29,24 @@ inline Result run_horde(const std::string& args) {
   while (std::size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
   const int raw = pclose(pipe);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+// Starts `horde ARGS` in the background, its stdout and stderr to `log`; its pid (wait for it
+// with waitpid).
+inline pid_t start_horde(const std::vector<std::string>& args, const std::string& log = "/dev/null") {
+  std::vector<std::string> argv = {HORDE_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stdout)) _exit(126);
+    dup2(STDOUT_FILENO, STDERR_FILENO);  // one file offset: neither stream overwrites the other
+    std::vector<char*> raw;
+    for (auto& a : argv) raw.push_back(a.data());
+    raw.push_back(nullptr);
+    execv(raw[0], raw.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 // A shipped example config: configs/examples/NAME.

@@ -30,6 +30,7 @@ using horde::testing::config;
 using horde::testing::read;
 using horde::testing::Result;
 using horde::testing::run_horde;
+using horde::testing::start_horde;
 
 // `horde ARGS` with its files limited to `kib` KiB each (writes past it fail with EFBIG, as
 // on a full disk; SIGXFSZ ignored so that the write fails instead of killing the program).
@@ -236,23 +237,6 @@ TEST_F(RunRecords, IntervalMeansResumeBitIdentically) {
   ASSERT_EQ(run_horde("run --resume " + at("extended").string() + " run.steps=4000 --quiet").status, 0);
   EXPECT_EQ(read(at("straight") / "metrics.csv"), read(at("extended") / "metrics.csv"));
   EXPECT_NE(read(at("straight") / "metrics.csv").find(",td_error_mean,"), std::string::npos);
-}
-
-// Starts `horde run ARGS` in the background; its pid.
-pid_t start_horde(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {HORDE_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    std::vector<char*> raw;
-    for (auto& a : argv) raw.push_back(a.data());
-    raw.push_back(nullptr);
-    execv(raw[0], raw.data());
-    _exit(127);
-  }
-  return pid;
 }
 
 TEST_F(RunRecords, KilledRunIsRecognisedAndItsResumeSaysWhatItDrops) {

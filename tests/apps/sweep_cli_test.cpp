@@ -32,6 +32,7 @@ using horde::testing::config;
 using horde::testing::read;
 using horde::testing::Result;
 using horde::testing::run_horde;
+using horde::testing::start_horde;
 
 class SweepCli : public horde::testing::TempFolderTest {
  protected:
@@ -164,26 +165,11 @@ TEST_F(SweepCli, RunDashMSweepsCommaListsAndRanges) {
   EXPECT_NE(plain.out.find("to run once per value, add -m"), std::string::npos) << plain.out;
 }
 
-// Starts `horde ARGS` in the background (output to `log`); its pid.
-pid_t start_horde(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> argv = {HORDE_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::freopen(log.c_str(), "w", stdout);
-    dup2(STDOUT_FILENO, STDERR_FILENO);  // one file offset: neither stream overwrites the other
-    std::vector<char*> raw;
-    for (auto& a : argv) raw.push_back(a.data());
-    raw.push_back(nullptr);
-    execv(raw[0], raw.data());
-    _exit(127);
-  }
-  return pid;
-}
 
 TEST_F(SweepCli, InterruptedSweepExits130AndResumesOnlyTheMissingCells) {
   const fs::path sweep = dir_ / "sweep";
-  const pid_t pid = start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, dir_ / "log.txt");
+  const pid_t pid =
+      start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, (dir_ / "log.txt").string());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (read(sweep / "cells/base/seed1/status.json").find("\"done\"") == std::string::npos &&
          std::chrono::steady_clock::now() < deadline)
@@ -229,7 +215,8 @@ pid_t find_process(const std::string& needle) {
 
 TEST_F(SweepCli, AKilledCellLeavesTheOthersTheIndexAndTheReportIntact) {
   const fs::path sweep = dir_ / "sweep";
-  const pid_t pid = start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, dir_ / "log.txt");
+  const pid_t pid =
+      start_horde({"sweep", sweep_file(300), "--jobs", "1", "--out", sweep.string()}, (dir_ / "log.txt").string());
   const std::string victim = (sweep / "cells/base/seed2").string();
   pid_t cell = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
