@@ -1,5 +1,6 @@
 #include "apps/horde/sample_evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -22,11 +23,12 @@ std::vector<double> sample_observation(Environment& env) {
 
 }  // namespace
 
-std::vector<std::string> evaluate_on_sample_state(const HordeModel& model, Environment& env) {
-  std::vector<std::string> problems;
-  std::vector<double> signals = sample_observation(env);
-  signals.resize(model.signal_names().size(), 0.0);
-  signals[model.discount_signal()] = 1;  // reward 0, discount 1: a first step
+std::vector<double> state_signals(const HordeModel& model, std::span<const double> observation,
+                                  const std::function<void(std::size_t, const std::exception&)>& failed) {
+  std::vector<double> signals(model.signal_names().size(), 0.0);
+  std::copy(observation.begin(), observation.begin() + static_cast<std::ptrdiff_t>(model.environment_signals()),
+            signals.begin());
+  signals[model.discount_signal()] = 1;
   const std::size_t first = model.first_derived_signal();
   const auto& derived = model.derived_signals();
   for (std::size_t s = 0; s < derived.size(); ++s) {
@@ -35,11 +37,22 @@ std::vector<std::string> evaluate_on_sample_state(const HordeModel& model, Envir
     try {
       signals[first + s] = derived[s].function->evaluate(signals);
     } catch (const std::exception& e) {
-      const std::string what = e.what();  // a Lua function's message names its signal already
-      problems.push_back(what.find(derived[s].name) != std::string::npos ? what
-                                                                         : "signal '" + derived[s].name + "': " + what);
+      if (!failed) throw;
+      failed(s, e);
     }
   }
+  return signals;
+}
+
+std::vector<std::string> evaluate_on_sample_state(const HordeModel& model, Environment& env) {
+  std::vector<std::string> problems;
+  const auto& derived = model.derived_signals();
+  const std::vector<double> signals =
+      state_signals(model, sample_observation(env), [&](std::size_t s, const std::exception& e) {
+        const std::string what = e.what();  // a Lua function's message names its signal already
+        problems.push_back(what.find(derived[s].name) != std::string::npos ? what
+                                                                           : "signal '" + derived[s].name + "': " + what);
+      });
   std::vector<Real> probabilities(model.actions());
   for (const CompiledPolicy& p : model.policies()) {
     if (!p.decl.function) continue;

@@ -6,6 +6,9 @@
 // range (0 without one).
 #pragma once
 
+#include <exception>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,13 @@
 #include "core/horde/model.h"
 
 namespace horde {
+
+// The model's whole signal vector for an environment observation (its first signals) at a
+// first step: reward 0, discount 1, then every derived signal in order, as Horde::observe
+// computes them. A function that throws is passed to `failed` (its derived signal's index and
+// the error) and its signal left 0; without `failed` the error propagates.
+std::vector<double> state_signals(const HordeModel& model, std::span<const double> observation,
+                                  const std::function<void(std::size_t, const std::exception&)>& failed = {});
 
 // One message per function that failed on the sample state (empty: every function evaluated).
 // Resets `env` when it can be (check runs nothing after it).

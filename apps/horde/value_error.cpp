@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "apps/horde/sample_evaluation.h"
+
 namespace horde {
 namespace {
 
@@ -26,20 +28,6 @@ std::vector<double> fixed_probabilities(const PolicyDecl& p, std::size_t actions
     }
     default: return {};
   }
-}
-
-// The model's whole signal vector in known state k (derived signals evaluated in order).
-std::vector<double> state_signals(const HordeModel& model, const KnownDynamics& dynamics, std::size_t k) {
-  std::vector<double> signals(model.signal_names().size(), 0.0);
-  dynamics.observe_state(k, std::span<double>(signals.data(), model.environment_signals()));
-  signals[model.discount_signal()] = 1;
-  const std::size_t first = model.first_derived_signal();
-  const auto& derived = model.derived_signals();
-  for (std::size_t s = 0; s < derived.size(); ++s) {
-    if (derived[s].constant) signals[first + s] = *derived[s].constant;
-    else if (derived[s].function) signals[first + s] = derived[s].function->evaluate(signals);
-  }
-  return signals;
 }
 
 }  // namespace
@@ -72,7 +60,9 @@ std::optional<double> value_error(const Horde& horde, Index demon, const KnownDy
   SparseVector phi(features.max_active());
   double squares = 0;
   for (std::size_t s = 0; s < n; ++s) {
-    const std::vector<double> signals = state_signals(model, dynamics, s);
+    std::vector<double> observation(model.environment_signals());
+    dynamics.observe_state(s, observation);
+    const std::vector<double> signals = state_signals(model, observation);
     phi.clear();
     features.encode(signals, phi);
     double predicted = 0;
