@@ -100,6 +100,7 @@ class Collector {
                                   " (another folder has a variant of that name)");
       Variant& into = variant(names[v.name]);
       into.changes = v.overrides;
+      if (!v.config.empty()) into.changes.insert(into.changes.begin(), "config " + fs::path(v.config).filename().string());
       into.recorded = true;
     }
     auto shown = [&](const std::string& name) { return names.count(name) ? names[name] : name; };

@@ -38,6 +38,7 @@ class SweepReader {
     read_seeds();
     read_metrics();
     read_baseline();
+    check_base();
     if (diagnostics_.has_errors()) return std::nullopt;
     return plan_;
   }
@@ -45,13 +46,20 @@ class SweepReader {
  private:
   // base: the config path, made relative to the working folder.
   void read_base() {
-    const Spec* base = root_.find("base");
-    if (!base) {
-      diagnostics_.error(root_.location(), KeyPath().key("base"), "missing: the base config's path, relative to this file");
-      return;
+    if (const Spec* base = root_.find("base")) {
+      if (auto text = base->get_string(KeyPath().key("base"), diagnostics_)) plan_.base = relative_to_file(*text);
     }
-    if (auto text = base->get_string(KeyPath().key("base"), diagnostics_))
-      plan_.base = (std::filesystem::path(path_).parent_path() / *text).lexically_normal().string();
+  }
+
+  // Without base:, every variant names its own config and there are no parameters.
+  void check_base() {
+    if (root_.find("base") || diagnostics_.has_errors()) return;
+    const bool own = !plan_.variants.empty() && root_.find("parameters") == nullptr &&
+                     std::all_of(plan_.variants.begin(), plan_.variants.end(), [](const SweepVariant& v) { return !v.config.empty(); });
+    if (!own)
+      diagnostics_.error(root_.location(), KeyPath().key("base"),
+                         "missing: the base config's path, relative to this file (only a sweep whose every variant "
+                         "names its own config: can do without)");
   }
 
   // A list of override strings.
@@ -72,8 +80,37 @@ class SweepReader {
     if (!variants) return;
     const Spec::Map* entries = variants->get_map(KeyPath().key("variants"), diagnostics_);
     if (!entries) return;
-    for (const Spec::Entry& e : *entries)
-      plan_.variants.push_back({e.key, overrides(e.value, KeyPath().key("variants").key(e.key)), e.key_location});
+    for (const Spec::Entry& e : *entries) plan_.variants.push_back(variant(e));
+  }
+
+  // One variant: a list of overrides, or {config: PATH, overrides: [...]} to start from a
+  // config of its own instead of the base.
+  SweepVariant variant(const Spec::Entry& e) {
+    const KeyPath path = KeyPath().key("variants").key(e.key);
+    SweepVariant v{e.key, {}, e.key_location, ""};
+    if (!e.value.is_map()) {
+      v.overrides = overrides(e.value, path);
+      return v;
+    }
+    static const std::vector<std::string> keys = {"config", "overrides"};
+    for (const Spec::Entry& k : e.value.entries()) {
+      if (std::find(keys.begin(), keys.end(), k.key) == keys.end())
+        diagnostics_.error(k.key_location, path.key(k.key), "unknown key (a variant is a list of overrides or {config:, overrides:})")
+            .suggest(k.key, keys);
+    }
+    if (const Spec* list = e.value.find("overrides")) v.overrides = overrides(*list, path.key("overrides"));
+    const Spec* config = e.value.find("config");
+    if (!config) {
+      diagnostics_.error(e.value.location(), path.key("config"), "missing: the variant's config path, relative to this file");
+    } else if (auto text = config->get_string(path.key("config"), diagnostics_)) {
+      v.config = relative_to_file(*text);
+    }
+    return v;
+  }
+
+  // A path written in the sweep file, made usable from the working folder.
+  std::string relative_to_file(const std::string& text) const {
+    return (std::filesystem::path(path_).parent_path() / text).lexically_normal().string();
   }
 
   // The values of one parameter: a list, or a sweep text ('range(1,6)', 'a,b').
@@ -121,12 +158,12 @@ class SweepReader {
     if (expansion == Expansion::zip && !zip_lengths_match(axes, *parameters)) return;
     std::vector<std::size_t> position(axes.size(), 0);
     for (const auto& combination : expand_axes(axes, expansion)) {
-      SweepVariant variant{combination_name(axes, combination), {}, parameters->location()};
+      SweepVariant combined{combination_name(axes, combination), {}, parameters->location(), ""};
       for (std::size_t a = 0; a < combination.size(); ++a) {
         const std::size_t value = value_index(axes[a], combination[a]);
-        variant.overrides.push_back({combination[a], where[a][value]});
+        combined.overrides.push_back({combination[a], where[a][value]});
       }
-      plan_.variants.push_back(std::move(variant));
+      plan_.variants.push_back(std::move(combined));
     }
   }
 
@@ -240,7 +277,7 @@ std::optional<SweepPlan> load_sweep_file(const std::string& path, Diagnostics& d
 bool is_sweep_file(const std::string& path) {
   Diagnostics ignored;
   std::optional<Spec> root = load_yaml_file(path, ignored);
-  return root && root->is_map() && root->find("base") != nullptr;
+  return root && root->is_map() && (root->find("base") != nullptr || root->find("variants") != nullptr);
 }
 
 }  // namespace horde

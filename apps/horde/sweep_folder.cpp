@@ -45,9 +45,9 @@ fs::path create_sweep_folder(const std::string& out, const std::string& name) {
 
 void write_sweep(const fs::path& folder, const SweepPlan& plan, const std::vector<SweepCell>& cells,
                  const std::string& command) {
-  const std::string base = fs::absolute(plan.base).lexically_normal().string();
+  const auto absolute = [](const std::string& path) { return path.empty() ? path : fs::absolute(path).lexically_normal().string(); };
   const fs::path sweep = fs::absolute(folder).lexically_normal();
-  json doc = {{"name", plan.name}, {"base", base}, {"baseline", plan.baseline}, {"seeds", plan.seeds}};
+  json doc = {{"name", plan.name}, {"base", absolute(plan.base)}, {"baseline", plan.baseline}, {"seeds", plan.seeds}};
   doc["common"] = json::array();
   for (const auto& o : plan.common) doc["common"].push_back(o.text);
   doc["metrics"] = json::array();
@@ -56,10 +56,12 @@ void write_sweep(const fs::path& folder, const SweepPlan& plan, const std::vecto
   for (const auto& v : plan.variants) {
     json overrides = json::array();
     for (const auto& o : v.overrides) overrides.push_back(o.text);
-    doc["variants"].push_back({{"name", v.name}, {"overrides", overrides}});
+    json variant = {{"name", v.name}, {"overrides", overrides}};
+    if (!v.config.empty()) variant["config"] = absolute(v.config);
+    doc["variants"].push_back(std::move(variant));
   }
   std::string lines;
-  for (const SweepCell& cell : cells) lines += cell_json(cell, base, sweep).dump() + "\n";
+  for (const SweepCell& cell : cells) lines += cell_json(cell, absolute(cell.config), sweep).dump() + "\n";
   write_file_atomically(folder / "command.txt", command + "\n");
   write_file_atomically(folder / "sweep.json", doc.dump(2) + "\n");
   write_file_atomically(folder / "cells.jsonl", lines);
@@ -83,6 +85,7 @@ std::vector<ManifestCell> read_manifest(const fs::path& file) {
       m.cell.overrides = j.at("overrides").get<std::vector<std::string>>();
       m.cell.folder = j.at("folder").get<std::string>();
       m.base = j.at("base").get<std::string>();
+      m.cell.config = m.base;
       m.sweep = j.at("sweep").get<std::string>();
       out.push_back(std::move(m));
     } catch (const json::exception& e) {
@@ -102,7 +105,7 @@ SweepRecord read_sweep(const fs::path& folder) {
     r.baseline = doc.at("baseline").get<std::string>();
     for (const auto& m : doc.at("metrics")) r.metrics.push_back({m.at("path"), m.at("better") == "higher"});
     for (const auto& v : doc.at("variants"))
-      r.variants.push_back({v.at("name"), v.at("overrides").get<std::vector<std::string>>()});
+      r.variants.push_back({v.at("name"), v.at("overrides").get<std::vector<std::string>>(), v.value("config", "")});
   } catch (const json::exception& e) {
     throw std::runtime_error((folder / "sweep.json").string() + ": " + e.what());
   }

@@ -1,6 +1,6 @@
 // The folder a sweep writes (sweeps/<name>/<UTC time>/ unless --out):
 //   command.txt    the command line that made it
-//   sweep.json     name, base config, baseline, metrics, variants (their overrides), seeds
+//   sweep.json     name, base config, baseline, metrics, variants (their overrides, own config), seeds
 //   cells.jsonl    the expanded cells, one JSON object a line: index, variant, seed,
 //                  overrides, folder, base and sweep (absolute paths): also the manifest
 //                  that `horde run-cell` reads (`horde sweep --emit` writes a copy)
@@ -29,6 +29,7 @@ struct ManifestCell {
 struct RecordedVariant {
   std::string name;                    // its name
   std::vector<std::string> overrides;  // what it changes from the base (common overrides aside)
+  std::string config;                  // its own config (absolute), when not the base
 };
 
 // A sweep folder read back.

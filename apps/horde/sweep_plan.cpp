@@ -18,6 +18,10 @@ std::string folder_safe(const std::string& name) {
   return out.empty() || out == "." || out == ".." ? "_" + out : out;
 }
 
+const std::string& variant_config(const SweepPlan& plan, const SweepVariant& variant) {
+  return variant.config.empty() ? plan.base : variant.config;
+}
+
 std::vector<SweepCell> plan_cells(const SweepPlan& plan) {
   std::vector<SweepCell> cells;
   for (const SweepVariant& variant : plan.variants) {
@@ -30,6 +34,7 @@ std::vector<SweepCell> plan_cells(const SweepPlan& plan) {
       for (const auto& o : variant.overrides) cell.overrides.push_back(o.text);
       cell.overrides.push_back("run.seed=" + std::to_string(seed));
       cell.folder = "cells/" + folder_safe(variant.name) + "/seed" + std::to_string(seed);
+      cell.config = variant_config(plan, variant);
       cells.push_back(std::move(cell));
     }
   }
@@ -92,7 +97,7 @@ std::optional<SweepPlan> plan_from_command_line(const std::string& base, const s
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   if (!seeds_given) plan.seeds.push_back(base_seed(base, plan.common));
   for (const auto& combination : expand_axes(axes, Expansion::grid)) {
-    SweepVariant variant{axes.empty() ? "base" : combination_name(axes, combination), {}, axis_where.empty() ? SourceLocation{} : axis_where[0]};
+    SweepVariant variant{axes.empty() ? "base" : combination_name(axes, combination), {}, axis_where.empty() ? SourceLocation{} : axis_where[0], ""};
     for (std::size_t a = 0; a < combination.size(); ++a) variant.overrides.push_back({combination[a], axis_where[a]});
     plan.variants.push_back(std::move(variant));
   }
@@ -113,7 +118,7 @@ Diagnostics check_variant(const SweepPlan& plan, const SweepVariant& variant) {
     }
   }
   if (!plan.seeds.empty()) texts.push_back("run.seed=" + std::to_string(plan.seeds.front()));
-  LoadedHorde loaded = load_horde(plan.base, texts, true);
+  LoadedHorde loaded = load_horde(variant_config(plan, variant), texts, true);
   for (Diagnostic& d : loaded.config.diagnostics.all()) {
     const int k = d.location.index;
     if (d.location.origin == Origin::override_text && k >= 1 && static_cast<std::size_t>(k) <= where.size())

@@ -1,4 +1,4 @@
-// A sweep: one base config, named variants (each a list of overrides in the command line's
+// A sweep: one base config (or one config per variant), named variants (each a list of overrides in the command line's
 // grammar), the seeds and the metrics to compare. Every (variant, seed) pair is a cell, run
 // as `horde run BASE COMMON... VARIANT... run.seed=S` into cells/<variant>/seed<S>/. A plan
 // comes from a sweep file (sweep_file.h) or from a multirun command line (below); either
@@ -27,17 +27,18 @@ struct PlannedOverride {
   SourceLocation where;   // the sweep file position, or the command-line override
 };
 
-// A named set of overrides.
+// A named set of overrides, on the sweep's base config or on a config of its own.
 struct SweepVariant {
   std::string name;                         // unique in the sweep; names the cells' folder
   std::vector<PlannedOverride> overrides;   // after the common ones
   SourceLocation where;                     // where the variant is declared
+  std::string config;                       // its own config path (usable from the working folder); empty: the base
 };
 
 // Everything a sweep runs and compares.
 struct SweepPlan {
   std::string name;                      // the sweep's name (the sweep file's or the base config's stem)
-  std::string base;                      // the base config path, usable from the working folder
+  std::string base;                      // the base config path, usable from the working folder (empty when every variant names its own)
   std::vector<PlannedOverride> common;   // applied to every cell, first
   std::vector<SweepVariant> variants;    // in report order
   std::vector<std::uint64_t> seeds;      // run.seed of each cell
@@ -52,7 +53,11 @@ struct SweepCell {
   std::uint64_t seed = 0;              // its run.seed
   std::vector<std::string> overrides;  // common, variant, then run.seed=S
   std::string folder;                  // its run folder, relative to the sweep folder: cells/<variant>/seed<S>
+  std::string config;                  // the config it runs: its variant's own, else the base
 };
+
+// The config `variant` runs: its own, else the plan's base.
+const std::string& variant_config(const SweepPlan& plan, const SweepVariant& variant);
 
 // The cells, variant by variant, seed by seed.
 std::vector<SweepCell> plan_cells(const SweepPlan& plan);

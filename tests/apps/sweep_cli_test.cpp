@@ -150,6 +150,27 @@ TEST_F(SweepCli, SweepFileRunsEveryCellAndReports) {
   EXPECT_NE(r.out.find(md), std::string::npos) << "the sweep prints its report";
 }
 
+TEST_F(SweepCli, VariantsOnTheirOwnConfigsRunEachItsConfig) {
+  const std::string path = at("two_configs.yaml");
+  std::ofstream(path) << "variants:\n"
+                      << "  car: {config: " << config("mountain_car.yaml") << ", overrides: [run.episodes=2]}\n"
+                      << "  walk: {config: " << config("random_walk.yaml") << ", overrides: [run.steps=500]}\n"
+                      << "seeds: [1]\n";
+  const Result r = run_horde("sweep " + path + " --jobs 2 --out " + at("sweep"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const fs::path sweep = dir_ / "sweep";
+  EXPECT_EQ(statuses(sweep), (std::vector<std::string>{"done", "done"}));
+  std::istringstream lines(read(sweep / "cells.jsonl"));
+  std::vector<std::string> bases;
+  for (std::string line; std::getline(lines, line);) bases.push_back(json::parse(line)["base"]);
+  EXPECT_EQ(bases, (std::vector<std::string>{fs::absolute(config("mountain_car.yaml")).lexically_normal().string(),
+                                             fs::absolute(config("random_walk.yaml")).lexically_normal().string()}));
+  EXPECT_NE(read(sweep / "cells/car/seed1/config.yaml").find("mountain_car"), std::string::npos);
+  EXPECT_NE(read(sweep / "cells/walk/seed1/config.yaml").find("random_walk"), std::string::npos);
+  EXPECT_NE(read(sweep / "report.md").find("| walk | config random_walk.yaml; run.steps=500 |"), std::string::npos)
+      << read(sweep / "report.md");
+}
+
 TEST_F(SweepCli, RunDashMSweepsCommaListsAndRanges) {
   const Result r = run_horde("run " + config("mountain_car.yaml") +
                              " -m run.episodes=2 demons.drive.answer.lambda=0,0.5 run.seed='range(1,3)' --jobs 2 --out " +

@@ -145,6 +145,76 @@ TEST_F(SweepFile, OtherMistakesAreLocatedToo) {
                     "3 errors\n");
 }
 
+TEST_F(SweepFile, VariantsOnConfigsOfTheirOwn) {
+  // No base: each variant names its config (relative to the sweep file), with or without overrides.
+  fs::copy_file(testing::config("random_walk.yaml"), dir_ / "walk.yaml");
+  std::ofstream(file()) << "overrides: [run.seed=3]\n"
+                           "variants:\n"
+                           "  car: {config: " << testing::config("mountain_car.yaml") << ", overrides: [run.episodes=2]}\n"
+                           "  walk: {config: walk.yaml}\n"
+                           "seeds: [1, 2]\n";
+  Diagnostics d;
+  const auto plan = load_sweep_file(file(), d);
+  ASSERT_TRUE(plan) << d.report();
+  EXPECT_EQ(plan->base, "");
+  ASSERT_EQ(plan->variants.size(), 2u);
+  EXPECT_EQ(plan->variants[0].config, testing::config("mountain_car.yaml"));
+  EXPECT_EQ(plan->variants[1].config, (dir_ / "walk.yaml").string());
+  EXPECT_TRUE(plan->variants[1].overrides.empty());
+  const std::vector<SweepCell> cells = plan_cells(*plan);
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[1].config, testing::config("mountain_car.yaml"));
+  EXPECT_EQ(cells[1].overrides, (std::vector<std::string>{"run.seed=3", "run.episodes=2", "run.seed=2"}));
+  EXPECT_EQ(cells[2].config, (dir_ / "walk.yaml").string());
+  validate_plan(*plan, d);
+  EXPECT_FALSE(d.has_errors()) << d.report();
+  EXPECT_TRUE(is_sweep_file(file()));
+
+  // A variant with a config of its own is checked against that config, and located.
+  std::ofstream(file()) << "variants:\n"
+                           "  walk: {config: walk.yaml, overrides: [demons.drive.answer.lambda=0.5]}\n"
+                           "seeds: [1]\n";
+  Diagnostics bad;
+  const auto walk = load_sweep_file(file(), bad);
+  ASSERT_TRUE(walk) << bad.report();
+  validate_plan(*walk, bad);
+  EXPECT_EQ(bad.report().rfind(file() + ":2:41: error: demons.drive: no element named 'drive' in demons\n", 0), 0u) << bad.report();  // the walk has no `drive`
+}
+
+TEST_F(SweepFile, VariantConfigMistakes) {
+  std::ofstream(file()) << "variants:\n"
+                           "  a: {overrides: [run.steps=2]}\n"
+                           "  b: {config: x.yaml, override: []}\n"
+                           "seeds: [1]\n";
+  Diagnostics d;
+  EXPECT_FALSE(load_sweep_file(file(), d));
+  EXPECT_EQ(d.report(), file() + ":2:6: error: variants.a.config: missing: the variant's config path, relative to this file\n" +
+                            file() + ":3:23: error: variants.b.override: unknown key (a variant is a list of overrides or "
+                                     "{config:, overrides:})\n"
+                                     "  note: did you mean 'overrides'?\n"
+                                     "2 errors\n");
+  // Without base:, a variant that names no config has nothing to run.
+  EXPECT_EQ(problems("variants: {a: [run.steps=2]}\nseeds: [1]\n").find("error"), std::string::npos);  // base: given by write()
+  std::ofstream(file()) << "variants: {a: [run.steps=2]}\nseeds: [1]\n";
+  Diagnostics none;
+  EXPECT_FALSE(load_sweep_file(file(), none));
+  EXPECT_EQ(none.report(), file() + ":1:1: error: base: missing: the base config's path, relative to this file (only a "
+                                    "sweep whose every variant names its own config: can do without)\n"
+                                    "1 error\n");
+}
+
+TEST(ShippedExperiments, ThePaperGridLoadsAndValidates) {
+  Diagnostics d;
+  const auto plan = load_sweep_file(std::string(HORDE_SOURCE_DIR) + "/configs/experiments/paper_grid.yaml", d);
+  ASSERT_TRUE(plan) << d.report();
+  validate_plan(*plan, d);
+  EXPECT_FALSE(d.has_errors()) << d.report();
+  // {Greedy-GQ x 2 opponents, Off-PAC round robin} and 3 baselines x 2 opponents, at 3 sizes; 5 seeds.
+  EXPECT_EQ(plan->variants.size(), 27u);
+  EXPECT_EQ(plan->seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(plan_cells(*plan).size(), 135u);
+}
+
 TEST(ShippedAblations, EveryOneLoadsAndValidates) {
   std::size_t count = 0;
   for (const auto& e : fs::directory_iterator(std::string(HORDE_SOURCE_DIR) + "/configs/ablations")) {
