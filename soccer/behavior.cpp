@@ -125,6 +125,12 @@ Vec2 Behavior::marking_target(const GameView& game, const WorldModel& wm, int ma
   return field_.clamp_inside(opp + unit(home - opp) * mark_distance, p_.formation.field_margin);
 }
 
+Role Behavior::advise(const GameView& game, int g, const WorldModel& wm, const AgentControl& ctl,
+                      RoleStrategy& strategy) const {
+  const RoleTargets targets = formation_.targets(formation_input(wm, game.state->cycle));
+  return strategy.choose(role_context(game, g, wm, targets, ctl));
+}
+
 void Behavior::decide(const GameView& game, const TeamView& team, int g, const WorldModel& wm, AgentControl& ctl) const {
   const TeamSpec& spec = *team.spec;
   const int cycle = game.state->cycle;

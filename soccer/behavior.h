@@ -44,6 +44,9 @@ class Behavior {
   // One cycle for agent g: striker belief, role (deciding if `decide_role`), body command.
   BodyCommand act(const GameView& game, const TeamView& team, int g, WorldModel& wm, AgentControl& ctl,
                   bool decide_role) const;
+  // The role `strategy` would give agent g now, from its own beliefs, as decide() asks it
+  // (the advice a learner may follow or be compared with; changes nothing).
+  Role advise(const GameView& game, int g, const WorldModel& wm, const AgentControl& ctl, RoleStrategy& strategy) const;
 
  private:
   // Steps of act(): striker belief, role decision, striker play, targets and their constraints.

@@ -323,6 +323,11 @@ void Game::step() {
   if (options_.log && (state_.cycle % options_.log_every == 0 || over())) options_.log->record(*this);
 }
 
+Role Game::advised_role(int g, RoleStrategy& strategy) const {
+  const GameView view{&state_, &referee_};
+  return behavior_.advise(view, g, models_[g], controls_[g], strategy);
+}
+
 GameResult Game::play() {
   while (!over()) step();
   return result();

@@ -82,6 +82,8 @@ class Game {
   const GameStats& stats() const { return stats_; }              // counters
   std::uint64_t trace_hash() const { return hash_; }             // hash of every cycle's state (if enabled)
   const Formation& formation() const { return formation_; }      // target computation
+  // The role `strategy` would give agent g now, from g's own beliefs (Behavior::advise).
+  Role advised_role(int g, RoleStrategy& strategy) const;
   // Scenario set-up for tests and tools: the true state and the referee may be edited between cycles.
   GameState& mutable_state() { return state_; }
   RefereeState& mutable_referee() { return referee_; }

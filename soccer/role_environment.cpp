@@ -1,5 +1,6 @@
 #include "soccer/role_environment.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -61,6 +62,7 @@ void RoleEnvironment::close_and_open(bool goal, bool scored) {
       open_[k] = false;
     }
     a.must_act = !goal && !end && !striker;
+    if (a.must_act) a.hand_tuned_action = std::max(0, action_of(game_->advised_role(g, hand_tuned_)));
     a.variable_count = extract_state_variables(*game_, g, config_.variables, a.state.data());
     if (a.has_previous || a.must_act) agents_.push_back(a);
   }

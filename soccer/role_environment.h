@@ -14,6 +14,7 @@
 #include "soccer/game.h"
 #include "soccer/match.h"
 #include "soccer/reward.h"
+#include "soccer/role_strategy.h"
 #include "soccer/state_variables.h"
 
 namespace horde::soccer {
@@ -36,6 +37,7 @@ struct AgentStep {
   double z = 0;                 // terminal outcome (goal) or 0
   bool terminal = false;        // the interval ended with a goal
   bool pseudo_terminal = false; // the agent became the striker
+  int hand_tuned_action = 0;    // the action (kChoosable index) the hand-tuned assignment gives it now (0 unless must_act)
   int variable_count = 0;       // entries of `state` in use
   std::array<double, kMaxStateVariables> state{};  // state variables now
 };
@@ -71,6 +73,7 @@ class RoleEnvironment {
   SimParams params_;
   RoleEnvironmentConfig config_;
   std::unique_ptr<Game> game_;
+  HandTunedRoles hand_tuned_;                    // the advice of AgentStep::hand_tuned_action
   std::vector<AgentStep> agents_;
   std::array<bool, kMaxTeamSize> open_{};        // a decision awaits its reward
   std::array<double, kMaxTeamSize> start_x_{};   // ball x when it was taken

@@ -73,6 +73,7 @@ void RoleSeries::observe(const AgentStep& a, std::uint64_t game, std::vector<dou
   set(AgentSignal::became_striker, a.pseudo_terminal ? 1 : 0);
   set(AgentSignal::slot, a.slot);
   set(AgentSignal::game, static_cast<double>(game));
+  set(AgentSignal::hand_tuned_role, a.hand_tuned_action);
 }
 
 void RoleSeries::learn(const AgentStep& a) {
@@ -126,7 +127,9 @@ GameRecord RoleSeries::play(std::uint64_t index, bool learning) {
     if (!learning) {
       for (const AgentStep* a : deciding_) {
         const std::size_t k = static_cast<std::size_t>(a->slot - 1);
-        if (a->must_act) game_.act(a->slot, static_cast<int>(hordes_[k]->most_likely_action(steps_[k])));
+        Horde& h = *hordes_[k];
+        const Index policy = frozen_policy_ == kNone ? h.model().behaviour() : frozen_policy_;
+        if (a->must_act) game_.act(a->slot, static_cast<int>(h.most_likely_action(steps_[k], policy)));
       }
       continue;
     }

@@ -72,6 +72,8 @@ class RoleSeries {
   // Plays game `index` with the learned policies frozen: each agent takes the role its
   // behaviour finds most likely (no exploration, no learning; Horde::most_likely_action).
   GameRecord play_frozen(std::uint64_t index);
+  // The policy play_frozen plays (an index into the model's policies; default: the behaviour).
+  void set_frozen_policy(Index policy) { frozen_policy_ = policy; }
 
   // Called with every time step an agent's Horde is handed (decision point p counts from 0 in
   // each game), before the Hordes learn from them; for tests and tools. Null: none.
@@ -109,6 +111,7 @@ class RoleSeries {
   std::vector<const AgentStep*> deciding_;         // the agents reported at this point
   StepObserver observer_;
   LearnedObserver learned_;
+  Index frozen_policy_ = kNone;                    // play_frozen's policy (kNone: the behaviour)
 };
 
 }  // namespace horde::soccer

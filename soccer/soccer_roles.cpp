@@ -12,8 +12,8 @@
 namespace horde::soccer {
 namespace {
 
-constexpr const char* kAgentSignalNames[] = {"ball_dx", "cycles",         "crowded", "goal_for",
-                                             "goal_against", "became_striker", "slot", "game"};
+constexpr const char* kAgentSignalNames[] = {"ball_dx", "cycles", "crowded", "goal_for", "goal_against",
+                                             "became_striker", "slot", "game", "hand_tuned_role"};
 static_assert(std::size(kAgentSignalNames) == static_cast<std::size_t>(AgentSignal::count));
 
 // Every signal's range: distances up to the field diagonal (unknown players are placed
@@ -32,6 +32,7 @@ std::vector<std::optional<SignalRange>> signal_ranges(const RoleSeriesConfig& c)
   for (int flag = 0; flag < 4; ++flag) ranges.push_back(SignalRange{0, 1});           // crowded .. became_striker
   ranges.push_back(SignalRange{0, static_cast<double>(std::max(c.team_size - 1, 1))});  // slot
   ranges.push_back(SignalRange{0, static_cast<double>(std::max(c.games, 1))});          // game
+  ranges.push_back(SignalRange{0, kChoosableRoles - 1.0});                              // hand_tuned_role
   return ranges;
 }
 
@@ -130,7 +131,8 @@ TypeEntry<EnvironmentBuilder> soccer_roles_entry() {
        bounded(integer_param("m_max", "opponents considered (-1: the team size)", -1), -1, kMaxTeamSize)});
   return {"soccer_roles",
           "RoboCup 3D role assignment (the paper's experiment): each learning agent picks one of 12 roles every 2 s; "
-          "signals: the state variables, ball_dx, cycles, crowded, goal_for, goal_against, became_striker, slot, game",
+          "signals: the state variables, ball_dx, cycles, crowded, goal_for, goal_against, became_striker, slot, game, "
+          "hand_tuned_role",
           {bounded(integer_param("team_size", "players per side", 3), 1, kMaxTeamSize),
            opponents,
            bounded(integer_param("games", "games in the series", 200), 1, 1000000),

@@ -45,6 +45,7 @@ enum class AgentSignal : int {
   became_striker,  // 1 if the agent became the striker (a pseudo-termination)
   slot,            // the agent's team slot (uniform number - 1)
   game,            // the game index in the series
+  hand_tuned_role, // the action (0..11) the hand-tuned assignment gives the agent now, from its beliefs
   count
 };
 

@@ -77,9 +77,10 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
      "                         writes report.md, report.csv and curves.png (each variant, mean and 95 % band)\n"},
     {"evaluate",
-     "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
+     "  evaluate RUN_DIR [--games N] [--first-game G] [--policy NAME] [--out DIR]\n"
      "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
-     "                         held-out games (default 100 from game 1000000) beside its baseline\n"},
+     "                         held-out games (default 100 from game 1000000) beside its baseline; each agent\n"
+     "                         takes the most likely action of the behaviour, or of policy NAME (e.g. greedy)\n"},
     {"plot",
      "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
      "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
@@ -191,6 +192,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.games = parse_count("--games", value("--games"));
     } else if (flag_is("--first-game")) {
       c.first_game = parse_count("--first-game", value("--first-game"));
+    } else if (flag_is("--policy")) {
+      c.policy = value("--policy");
     } else if (arg == "--provenance") {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
@@ -225,7 +228,8 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (!c.metric.empty() && c.command != "plot") throw UsageError("--metric goes with plot");
   if (c.command == "plot" && (c.positional.empty() || !c.overrides.empty()))
     throw UsageError("plot: expected one or more RUN_DIRs and no overrides");
-  if ((c.games || c.first_game) && c.command != "evaluate") throw UsageError("--games and --first-game go with evaluate");
+  if ((c.games || c.first_game || !c.policy.empty()) && c.command != "evaluate")
+    throw UsageError("--games, --first-game and --policy go with evaluate");
   if (c.command == "evaluate" && (c.positional.size() != 1 || !c.overrides.empty()))
     throw UsageError("evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides");
   const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";

@@ -36,6 +36,21 @@ const soccer::SoccerRolesEnvironment& soccer_series(const LoadedHorde& loaded, c
   return *env;
 }
 
+// Sets the policy the series plays frozen (--policy NAME; default the behaviour) and returns its name.
+std::string frozen_policy(const HordeModel& model, const std::string& wanted, soccer::RoleSeries& series) {
+  const auto& policies = model.policies();
+  if (wanted.empty()) return policies[model.behaviour()].decl.name;
+  std::string known;
+  for (Index p = 0; p < policies.size(); ++p) {
+    if (policies[p].decl.name == wanted) {
+      series.set_frozen_policy(p);
+      return wanted;
+    }
+    known += (known.empty() ? "'" : ", '") + policies[p].decl.name + "'";
+  }
+  throw UsageError("evaluate: --policy " + wanted + ": the series has no such policy (known: " + known + ")");
+}
+
 }  // namespace
 
 int evaluate_command(const CommandLine& c) {
@@ -46,6 +61,7 @@ int evaluate_command(const CommandLine& c) {
   const soccer::SoccerRolesEnvironment& env = soccer_series(loaded, folder);
   const RunSettings& run = loaded.compiled.run;
   soccer::RoleSeries series(env, *loaded.compiled.model, run.seed, c.threads.value_or(1));
+  const std::string policy = frozen_policy(*loaded.compiled.model, c.policy, series);
   {
     StateReader in(trained.checkpoint_file(), hash_name(yaml));
     series.load(in);  // the agents' Hordes; the series' own fields that follow are not needed
@@ -69,11 +85,12 @@ int evaluate_command(const CommandLine& c) {
                {"first_game", first},
                {"games", games},
                {"baseline_team", baseline_team},
+               {"policy", policy},
                {"learned", series_json(ours, games)},
                {"baseline", series_json(theirs, games)},
                {"advantage", {{"mean_goal_difference", adv.mean}, {"ci95_low", adv.ci_low}, {"ci95_high", adv.ci_high}}}};
   out.write_text("summary.json", json_text(json));
-  std::cout << "evaluation of " << folder << " (frozen, no exploration), games " << first << ".." << first + games - 1
+  std::cout << "evaluation of " << folder << " (frozen, policy " << policy << "), games " << first << ".." << first + games - 1
             << ":\n  learned:     " << soccer::format_series(tally(ours, 0, ours.size())) << "\n  " << baseline_team
             << ": " << soccer::format_series(tally(theirs, 0, theirs.size())) << "\n";
   char line[160];

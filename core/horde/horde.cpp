@@ -495,13 +495,18 @@ void Horde::step(const TimeStep& ts) {
   choose_action();
 }
 
-Index Horde::most_likely_action(const TimeStep& ts) {
+Index Horde::most_likely_action(const TimeStep& ts) { return most_likely_action(ts, model_.behaviour()); }
+
+Index Horde::most_likely_action(const TimeStep& ts, Index policy) {
+  if (policy >= model_.policies().size())
+    throw std::invalid_argument("most_likely_action: policy " + std::to_string(policy) + " of " +
+                                std::to_string(model_.policies().size()));
   check_observation(ts);
   observe(ts, next_signals_);  // the next-state scratch: S_t and its policies stay as they were
   encode(next_signals_, next_features_);
   evaluate_policies(next_signals_, next_features_, next_probs_);
   const std::size_t A = model_.actions();
-  const Real* pb = next_probs_.data() + static_cast<std::size_t>(model_.behaviour()) * A;
+  const Real* pb = next_probs_.data() + static_cast<std::size_t>(policy) * A;
   return static_cast<Index>(std::max_element(pb, pb + A) - pb);
 }
 

@@ -71,6 +71,9 @@ class Horde {
   // greedy action of an ε-greedy controller; ties to the lowest action), with no learning, no
   // random draw and S_t, A_t untouched. For evaluating a learned policy on held-out games.
   Index most_likely_action(const TimeStep& ts);
+  // The same for any policy of the model (its index in model().policies()), e.g. the greedy
+  // target of a controller that learned from another behaviour.
+  Index most_likely_action(const TimeStep& ts, Index policy);
   bool in_episode() const noexcept { return started_ && !episode_ended_; }  // step(ts) may be called
 
   // Parameter sharing (several agents, one set of weights; soccer/role_series.h): every demon

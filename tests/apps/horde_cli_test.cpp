@@ -350,6 +350,18 @@ TEST_F(HordeCli, EvaluateFreezesTheLearnedRolesOnHeldOutGames) {
   const Result again = run_horde("evaluate " + at("trained") + " --games 2 --first-game 500 --out " + at("again"));
   ASSERT_EQ(again.status, 0) << again.out;
   EXPECT_EQ(read(dir_ / "again/games.csv"), games);  // deterministic
+  // --policy: the greedy target plays what the ε-greedy behaviour finds most likely; a policy
+  // the series does not have is refused with the names it has.
+  const Result greedy = run_horde("evaluate " + at("trained") + " --games 2 --first-game 500 --policy greedy --out " + at("greedy"));
+  ASSERT_EQ(greedy.status, 0) << greedy.out;
+  EXPECT_NE(greedy.out.find("(frozen, policy greedy)"), std::string::npos) << greedy.out;
+  EXPECT_NE(r.out.find("(frozen, policy behaviour)"), std::string::npos) << r.out;
+  EXPECT_EQ(read(dir_ / "greedy/games.csv"), games);
+  const Result unknown = run_horde("evaluate " + at("trained") + " --games 1 --policy greedyy --out " + at("unknown"));
+  EXPECT_EQ(unknown.status, 2) << unknown.out;
+  EXPECT_NE(unknown.out.find("evaluate: --policy greedyy: the series has no such policy (known: 'greedy', 'behaviour')"),
+            std::string::npos) << unknown.out;
+  EXPECT_EQ(run_horde("check " + soccer + " --policy greedy").status, 2);  // an evaluate flag only
 
   ASSERT_EQ(run_horde("run " + soccer + " environment.games=1 run.checkpoint_every=0 --quiet --out " + at("no_weights")).status, 0);
   const Result none = run_horde("evaluate " + at("no_weights"));

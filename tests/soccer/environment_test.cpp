@@ -1,6 +1,8 @@
 // The role-assignment environment: decisions every 100 cycles, reward pieces, goals terminal,
 // the striker's pseudo-termination, and the game loop's external roles.
 #include <gtest/gtest.h>
+#include <set>
+#include <map>
 
 #include "soccer/role_environment.h"
 
@@ -107,6 +109,52 @@ TEST(RoleEnvironment, AGoalClosesEveryOpenDecisionAsTerminal) {
     }
   }
   EXPECT_TRUE(goal_seen);
+}
+
+
+// The hand-tuned advice (AgentStep::hand_tuned_action, the `hand_tuned_role` signal): at 5v5 the
+// three supporters are told the first three priority roles, ST, BM and FL, one each, whenever
+// their beliefs agree on the striker (with no striker known, four agents share the first four);
+// an agent that follows it takes that role.
+TEST(RoleEnvironment, HandTunedAdviceFillsThePriorityRoles) {
+  SimParams p;
+  p.clock.game_cycles = 6000;
+  p.perception.mode = PerceptionMode::kFullState;  // one shared belief: the advice cannot clash
+  RoleEnvironmentConfig c;
+  c.team_size = 5;
+  c.variables = {1, 5, 5};
+  RoleEnvironment env(p, c);
+  const std::set<int> first_three = {action_of(Role::kST), action_of(Role::kBM), action_of(Role::kFL)};
+  std::set<int> first_four = first_three;
+  first_four.insert(action_of(Role::kFR));
+  int points = 0, three_distinct = 0, followed = 0, checked = 0;
+  std::map<int, int> told;  // slot -> advised action at the last decision point
+  while (env.advance()) {
+    if (env.game().state().cycle % 100 != 0) continue;  // a goal's stop
+    for (const auto& [slot, action] : told) {
+      const Role r = env.game().control(player_index(Side::kLeft, slot)).role;
+      if (r == Role::kSK) continue;  // became the striker meanwhile
+      ++checked;
+      followed += r == kChoosable[action];
+    }
+    told.clear();
+    std::set<int> advised;
+    for (const AgentStep& a : env.agents()) {
+      if (!a.must_act) continue;
+      EXPECT_GE(a.hand_tuned_action, 0);
+      EXPECT_LT(a.hand_tuned_action, kChoosableRoles);
+      EXPECT_TRUE(first_four.count(a.hand_tuned_action)) << role_name(kChoosable[a.hand_tuned_action]);
+      advised.insert(a.hand_tuned_action);
+      told[a.slot] = a.hand_tuned_action;
+      env.act(a.slot, a.hand_tuned_action);
+    }
+    ++points;
+    three_distinct += told.size() == 3 && advised == first_three;
+  }
+  EXPECT_EQ(points, 60);
+  EXPECT_GT(three_distinct, 45) << "of " << points;  // the striker is agreed on almost always
+  EXPECT_GT(checked, 100);
+  EXPECT_EQ(followed, checked);
 }
 
 }  // namespace
