@@ -11,6 +11,7 @@
 #include "dsl/lua/lua_function.h"
 #include "dsl/lua/lua_signal_function.h"
 #include "dsl/lua/lua_state.h"
+#include "dsl/standard_registries.h"
 #include "questions/question_functions.h"
 
 namespace horde {

@@ -7,6 +7,26 @@
 
 namespace horde {
 
+const SignalFunctionTable& answer_functions() {
+  static const SignalFunctionTable table = [] {
+    SignalFunctionTable t("answer function");
+    for (const auto& entry : question_functions().entries()) t.add(entry);
+    return t;
+  }();
+  return table;
+}
+
+const PolicyTable& policy_types() {
+  static const PolicyTable table = [] {
+    PolicyTable t("policy");
+    for (auto entry : {uniform_policy, fixed_policy, constant_action_policy, greedy_policy, epsilon_greedy_policy,
+                       gibbs_policy, perturbed_gibbs_policy})
+      t.add(entry());
+    return t;
+  }();
+  return table;
+}
+
 const Registries& standard_registries() {
   static const TableRegistry<EnvironmentBuilder> environments(environment_types());
   static const TableRegistry<FeatureMapBuilder> features(feature_map_types());

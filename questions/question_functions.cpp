@@ -5,7 +5,9 @@ namespace horde {
 const SignalFunctionTable& question_functions() {
   static const SignalFunctionTable table = [] {
     SignalFunctionTable t("question function");
-    add_common_signal_functions(t);
+    for (auto entry : {scaled_function, sum_function, product_function, indicator_function, clip_function,
+                       terminate_when_function, timescale_function})
+      t.add(entry());
     return t;
   }();
   return table;

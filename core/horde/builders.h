@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/environments/environment.h"
 #include "core/horde/blueprint.h"
@@ -39,15 +40,16 @@ using EnvironmentTable = TypeTable<EnvironmentBuilder>;
 using LearnerBuilder = std::function<void(const Params&, DemonDecl&)>;
 using LearnerTable = TypeTable<LearnerBuilder>;
 
-// Adds the scalar functions every slot accepts (scaled, sum, product, indicator, clip,
-// terminate_when, timescale) to `table`.
-void add_common_signal_functions(SignalFunctionTable& table);
+// What the rooms' registrations share: the signal slots of a list of names; and for the
+// policy types (targets in questions/, behaviours in answers/, one table joined by the DSL's
+// standard registries), the builder of a PolicyKind and the parameters several kinds take.
+std::vector<Index> lookup_all(const std::vector<std::string>& names, const SignalLookup& lookup);
+PolicyBuilder policy_builder(PolicyKind kind);  // copies the given Params into a PolicyDecl of `kind`
+ParamSpec demon_param();                        // `demon`: the demon whose values the policy follows
+ParamSpec temperature_param();                  // `temperature` of a softmax
 
 // The learner types: td, gtd, emphatic_td, gq, greedy_gq, off_pac.
 const LearnerTable& learner_types();
-// The policy types (targets and behaviours alike): uniform, fixed, constant_action, greedy,
-// epsilon_greedy, gibbs, perturbed_gibbs.
-const PolicyTable& policy_types();
 // The built-in environments: random_walk, baird, mountain_car, continuous_grid_world, replay,
 // external (time steps fed from outside) (and
 // whatever else registers itself through register_environment before the first call).

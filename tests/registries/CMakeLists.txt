@@ -1,2 +1,2 @@
-# The type tables of questions/, answers/ and core/horde (float build, as users run them).
-horde_add_tests(registries ${CMAKE_CURRENT_SOURCE_DIR} horde_questions horde_answers horde_core)
+# The type tables of core/horde and those dsl/standard_registries.cpp joins from questions/ and answers/.
+horde_add_tests(registries ${CMAKE_CURRENT_SOURCE_DIR} horde_dsl)

@@ -1,106 +1,29 @@
-// The registered types build what their docs say, from plain Params.
+// The type tables that are no single room's: the joined tables, the learners, the environments.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <vector>
 
 #include "answers/answer_functions.h"
 #include "core/horde/builders.h"
+#include "dsl/standard_registries.h"
 #include "questions/question_functions.h"
 
 namespace horde {
 namespace {
 
-// Signals: 0 = x, 1 = y, 2 = flag.
-Index lookup(const std::string& name) {
-  if (name == "x") return 0;
-  if (name == "y") return 1;
-  if (name == "flag") return 2;
-  throw std::invalid_argument("unknown signal '" + name + "'");
-}
-
-std::vector<double> state = {2.0, -3.0, 1.0};
-
-double eval(const SignalFunctionTable& table, const std::string& type, const Params& p) {
-  return table.at(type).build(p, lookup)->evaluate(state);
-}
-
-TEST(TypeTables, CommonSignalFunctionsComputeTheirValues) {
-  Params scaled;
-  scaled.set("signal", std::string("x"));
-  scaled.set("scale", 0.5);
-  scaled.set("offset", -0.01);
-  EXPECT_DOUBLE_EQ(eval(question_functions(), "scaled", scaled), 0.99);
-
-  Params sum;
-  sum.set("signals", std::vector<std::string>{"x", "y"});
-  sum.set("weights", std::vector<double>{1.0, 2.0});
-  EXPECT_DOUBLE_EQ(eval(question_functions(), "sum", sum), 2.0 - 6.0);
-
-  Params stop;
-  stop.set("signal", std::string("flag"));
-  stop.set("min", 0.5);
-  stop.set("max", INFINITY);
-  stop.set("gamma", 0.8);
-  EXPECT_DOUBLE_EQ(eval(question_functions(), "terminate_when", stop), 0.0);  // flag = 1: terminates
-  state[2] = 0;
-  EXPECT_DOUBLE_EQ(eval(question_functions(), "terminate_when", stop), 0.8);
-  state[2] = 1;
-
+// The tables that join the rooms (dsl/standard_registries.cpp): I and λ accept the
+// question functions, and one policy table holds the targets and the behaviours, in the order
+// `horde list` prints them.
+TEST(TypeTables, JoinedTablesHoldBothRoomsInOrder) {
+  EXPECT_EQ(answer_functions().what(), "answer function");
+  EXPECT_EQ(answer_functions().names(), question_functions().names());
   Params ts;
   ts.set("steps", 10.0);
-  EXPECT_DOUBLE_EQ(eval(answer_functions(), "timescale", ts), 0.9);
-}
-
-TEST(TypeTables, UnknownTypeListsTheKnownOnes) {
-  try {
-    question_functions().at("scaledd");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "unknown question function type 'scaledd' (known: scaled, sum, product, indicator, clip, "
-              "terminate_when, timescale)");
-  }
-}
-
-TEST(TypeTables, TileCoderEachVariableOnItsOwnByDefault) {
-  Params v1, v2, p;
-  for (auto* v : {&v1, &v2}) {
-    v->set("min", 0.0);
-    v->set("max", 10.0);
-    v->set("resolution", std::int64_t{8});
-    v->set("wrap", false);
-  }
-  v1.set("signal", std::string("x"));
-  v2.set("signal", std::string("y"));
-  p.set("variables", std::vector<Params>{v1, v2});
-  p.set("tilings", std::int64_t{16});
-  p.set("memory", std::int64_t{1000001});
-  p.set("bias", true);
-  p.set("joint", false);
-  p.set("count_collisions", false);
-  auto map = feature_map_types().at("tile_coder").build(p, lookup, 3);
-  EXPECT_EQ(map->max_active(), 2u * 16 + 1);
-  SparseVector phi(map->max_active());
-  map->encode(state, phi);
-  EXPECT_EQ(phi.size(), 33u);
-  p.set("joint", true);
-  EXPECT_EQ(feature_map_types().at("tile_coder").build(p, lookup, 3)->max_active(), 17u);
-}
-
-TEST(TypeTables, TableFeaturesSelectRowsAndRejectRaggedValues) {
-  Params p;
-  p.set("signal", std::string("flag"));
-  p.set("width", std::int64_t{3});
-  p.set("values", std::vector<double>{1, 0, 2, 0, 5, 0});
-  auto map = feature_map_types().at("table").build(p, lookup, 3);
-  SparseVector phi(map->max_active());
-  map->encode(state, phi);  // flag = 1: the second row
-  ASSERT_EQ(phi.size(), 1u);
-  EXPECT_EQ(phi.index(0), 1u);
-  EXPECT_DOUBLE_EQ(phi.value(0), 5.0);
-  p.set("values", std::vector<double>{1, 0});
-  EXPECT_THROW(feature_map_types().at("table").build(p, lookup, 3), std::invalid_argument);
+  const std::vector<double> state = {0.0};
+  EXPECT_DOUBLE_EQ(answer_functions().at("timescale").build(ts, nullptr)->evaluate(state), 0.9);
+  EXPECT_EQ(policy_types().names(), (std::vector<std::string>{"uniform", "fixed", "constant_action", "greedy",
+                                                               "epsilon_greedy", "gibbs", "perturbed_gibbs"}));
+  EXPECT_EQ(feature_map_types().names(), (std::vector<std::string>{"tile_coder", "dense", "one_hot", "table"}));
 }
 
 TEST(TypeTables, LearnerFillsTheDemon) {
