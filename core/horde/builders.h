@@ -50,11 +50,12 @@ ParamSpec temperature_param();                  // `temperature` of a softmax
 
 // The learner types: td, gtd, emphatic_td, gq, greedy_gq, off_pac.
 const LearnerTable& learner_types();
-// The built-in environments: random_walk, baird, mountain_car, continuous_grid_world, replay,
-// external (time steps fed from outside) (and
-// whatever else registers itself through register_environment before the first call).
+// The one environment registry, keyed by the `type:` string: the built-ins random_walk, baird,
+// mountain_car, continuous_grid_world, replay (recorded experience) and external (time steps
+// fed from outside), and whatever registers itself through register_environment before the
+// first call (soccer's soccer_roles). tests/core/environments_test.cpp runs every entry.
 const EnvironmentTable& environment_types();
-// Adds an environment type (the soccer and replay environments register this way).
+// Adds an environment type (soccer/soccer_roles.cpp registers this way).
 void register_environment(TypeEntry<EnvironmentBuilder> entry);
 
 }  // namespace horde

@@ -1,6 +1,7 @@
-// The environment interface (time steps, signal tables, seeding, auto-reset, errors) and the
-// transitions of the small built-in environments: random walk, Baird's counterexample, the
-// continuous grid world. Mountain Car's dynamics have their own file.
+// The environment interface (time steps, signal tables, seeding, auto-reset, errors) on every
+// type of the environment registry, and the transitions of the small built-in environments:
+// random walk, Baird's counterexample, the continuous grid world. Mountain Car's dynamics have
+// their own file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -12,9 +13,10 @@
 #include "core/check.h"
 #include "core/environments/baird_counterexample.h"
 #include "core/environments/continuous_grid_world.h"
-#include "core/environments/make_environment.h"
 #include "core/environments/mountain_car.h"
 #include "core/environments/random_walk.h"
+#include "core/horde/builders.h"
+#include "core/horde/experience_log.h"
 #include "core/rng.h"
 
 namespace horde {
@@ -129,11 +131,53 @@ TEST(EnvironmentBase, ResetWithASeedRestartsTheStreamAndResetWithoutContinuesIt)
   EXPECT_THROW(Counter(3, 0, 0).reset(), std::logic_error);
 }
 
-// ---- The interface, on every built-in environment ----
+// ---- The interface, on every registered environment ----
+
+// The one environment registry (core/horde/environment_types.cpp), keyed by `type:`: each entry
+// is built from its parameters' defaults and the few a config must give. replay replays a small
+// recording (tests/core/data/random_walk.hxp: `horde run configs/examples/random_walk.yaml
+// run.steps=200 run.record.trajectory=true`); external declares two signals. soccer_roles
+// registers itself from soccer/ and is tested there (tests/soccer/environment_test.cpp).
+constexpr const char* kRecording = "tests/core/data/random_walk.hxp";
+
+std::unique_ptr<Environment> make(const std::string& type) {
+  const auto& entry = environment_types().at(type);
+  Params p;
+  for (const ParamSpec& spec : entry.params)
+    if (spec.fallback) p.set(spec.name, *spec.fallback);
+  if (type == "replay") p.set("file", std::string(kRecording));
+  if (type == "external") {
+    Params x, v;
+    x.set("name", std::string("x"));
+    v.set("name", std::string("v"));
+    p.set("signals", std::vector<Params>{x, v});
+  }
+  return entry.build(p);
+}
+
+// The external environment has no dynamics of its own: Python or Horde::step(ts) feed its time
+// steps (python/tests, tests/core/horde_test.cpp), so the tests that step one skip it after
+// checking that it refuses to step itself.
+bool skip_driven_from_outside(Environment& env) {
+  if (!env.driven_from_outside()) return false;
+  EXPECT_THROW(env.reset(7), std::logic_error);
+  return true;
+}
+
+// The action at the current time step: the recorded one when the environment supplies its own
+// (replay, an ActionSource), else a random one from `policy`. After a last step any action will
+// do: the next step starts a new episode.
+Index next_action(Environment& env, Rng& policy) {
+  if (auto* source = dynamic_cast<ActionSource*>(&env)) return env.current().last() ? 0 : source->next_action().first;
+  return static_cast<Index>(policy.below(env.num_actions()));
+}
+
+// Steps a trajectory runs: a recording holds about 210.
+int trajectory_steps(const Environment& env) { return env.name() == "replay" ? 150 : 3000; }
 
 class EveryEnvironment : public ::testing::TestWithParam<std::string> {};
 
-// A seeded run of random actions, flattened: (type, reward, discount, observation...) per step.
+// A seeded run of random (or recorded) actions, flattened: (type, reward, discount, observation...) per step.
 std::vector<double> trajectory(Environment& env, std::uint64_t seed, int steps) {
   Rng policy = Rng::stream(seed, "test policy");
   std::vector<double> out;
@@ -143,35 +187,45 @@ std::vector<double> trajectory(Environment& env, std::uint64_t seed, int steps) 
     out.push_back(t->reward);
     out.push_back(t->discount);
     out.insert(out.end(), t->observation.begin(), t->observation.end());
-    t = &env.step(static_cast<Index>(policy.below(env.num_actions())));
+    t = &env.step(next_action(env, policy));
   }
   return out;
 }
 
 TEST_P(EveryEnvironment, SameSeedSameTimeStepsAndDifferentSeedDifferent) {
-  auto a = make_environment(GetParam());
-  auto b = make_environment(GetParam());
+  auto a = make(GetParam());
+  auto b = make(GetParam());
   EXPECT_EQ(a->name(), GetParam());
-  const auto first = trajectory(*a, 7, 3000);
-  EXPECT_EQ(first, trajectory(*b, 7, 3000));   // another instance
-  EXPECT_EQ(first, trajectory(*a, 7, 3000));   // the same instance, reseeded
-  EXPECT_NE(first, trajectory(*a, 8, 3000));
+  if (skip_driven_from_outside(*a)) GTEST_SKIP() << "external: time steps come from outside";
+  const int n = trajectory_steps(*a);
+  const auto first = trajectory(*a, 7, n);
+  EXPECT_EQ(first, trajectory(*b, 7, n));  // another instance
+  if (GetParam() == "replay") {
+    // A recording replays the same whatever the seed; reading it consumes it, so a fresh
+    // instance (not the same one reseeded) starts it again.
+    EXPECT_EQ(first, trajectory(*make(GetParam()), 8, n));
+    return;
+  }
+  EXPECT_EQ(first, trajectory(*a, 7, n));  // the same instance, reseeded
+  EXPECT_NE(first, trajectory(*a, 8, n));
 }
 
 TEST_P(EveryEnvironment, ObservationViewsTheEnvironmentsBufferAndMatchesTheSignals) {
-  auto env = make_environment(GetParam());
+  auto env = make(GetParam());
+  if (skip_driven_from_outside(*env)) GTEST_SKIP() << "external: time steps come from outside";
+  Rng policy = Rng::stream(3, "test policy");
   const TimeStep& t = env->reset(3);
   EXPECT_EQ(t.observation.size(), env->signals().size());
   const double* buffer = t.observation.data();
   for (int k = 0; k < 100; ++k) {
-    const TimeStep& next = env->step(0);
+    const TimeStep& next = env->step(next_action(*env, policy));
     EXPECT_EQ(&next, &t);                          // one time step object, reused
     EXPECT_EQ(next.observation.data(), buffer);    // one buffer, reused: no allocation per step
   }
 }
 
 TEST_P(EveryEnvironment, UseBeforeResetIsAnError) {
-  auto env = make_environment(GetParam());
+  auto env = make(GetParam());
   try {
     env->step(0);
     FAIL() << "expected std::logic_error";
@@ -187,7 +241,8 @@ TEST_P(EveryEnvironment, UseBeforeResetIsAnError) {
 }
 
 TEST_P(EveryEnvironment, RejectsAnActionOutOfRange) {
-  auto env = make_environment(GetParam());
+  auto env = make(GetParam());
+  if (skip_driven_from_outside(*env)) GTEST_SKIP() << "external: time steps come from outside";
   env->reset(0);
   const auto n = static_cast<Index>(env->num_actions());
   try {
@@ -199,17 +254,19 @@ TEST_P(EveryEnvironment, RejectsAnActionOutOfRange) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtins, EveryEnvironment, ::testing::ValuesIn(environment_names()));
+INSTANTIATE_TEST_SUITE_P(Registered, EveryEnvironment, ::testing::ValuesIn(environment_types().names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
-TEST(MakeEnvironment, UnknownNameListsTheKnownOnes) {
-  EXPECT_THAT(environment_names(), ElementsAre("baird", "continuous_grid_world", "mountain_car", "random_walk"));
+TEST(EnvironmentTypes, OneRegistryKeyedByTypeListsTheKnownOnes) {
+  EXPECT_THAT(environment_types().names(),
+              ElementsAre("random_walk", "baird", "mountain_car", "continuous_grid_world", "replay", "external"));
   try {
-    make_environment("mountain-car");
+    environment_types().at("mountain-car");
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "make_environment: unknown environment \"mountain-car\"; known environments: baird, "
-                 "continuous_grid_world, mountain_car, random_walk");
+                 "unknown environment type 'mountain-car' (known: random_walk, baird, mountain_car, "
+                 "continuous_grid_world, replay, external)");
   }
 }
 
