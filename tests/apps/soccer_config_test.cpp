@@ -8,6 +8,7 @@
 #include <string>
 
 #include "apps/horde/load_horde.h"
+#include "soccer/roles.h"
 #include "soccer/sim_config.h"
 #include "soccer/soccer_roles.h"
 #include "tests/apps/cli_helpers.h"
@@ -78,6 +79,31 @@ TEST_F(SoccerConfig, BadValuesAreLocatedWithTheirRange) {
   EXPECT_NE(e.find("environment.sim.clock.game_cycles: expected an integer"), std::string::npos) << e;
   e = errors("environment:\n  sim:\n    player: {getup_min_seconds: 4}\n");
   EXPECT_NE(e.find("player.getup_min_seconds = 4 must not exceed player.getup_max_seconds = 3"), std::string::npos) << e;
+}
+
+
+// The 300 predictive demons' names say which role each asks about: the policy role_X and the
+// demons "...|X" follow action action_of(X) (a list out of kChoosable's order once named
+// six roles wrongly).
+TEST(SoccerPredictions, RoleNamesMatchTheActions) {
+  const LoadedHorde l = load_horde(soccer_config("horde_3v3.yaml"), {}, true);
+  ASSERT_TRUE(l.ok()) << l.config.diagnostics.report();
+  const HordeModel& model = *l.compiled.model;
+  int checked = 0;
+  for (const CompiledPolicy& p : model.policies()) {
+    if (p.decl.name.rfind("role_", 0) != 0) continue;
+    soccer::Role role{};
+    ASSERT_TRUE(soccer::role_from_name(p.decl.name.substr(5), role)) << p.decl.name;
+    EXPECT_EQ(static_cast<int>(p.decl.action), soccer::action_of(role)) << p.decl.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 12);
+  for (const CompiledDemon& d : model.demons()) {
+    const auto bar = d.decl.name.find('|');
+    if (bar == std::string::npos) continue;
+    const CompiledPolicy& target = model.policies()[d.target];
+    EXPECT_EQ(target.decl.name, "role_" + d.decl.name.substr(bar + 1)) << d.decl.name;
+  }
 }
 
 }  // namespace

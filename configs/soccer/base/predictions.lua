@@ -3,7 +3,7 @@
 -- cumulants at five timescales, all learned off-policy by GTD(λ) from the one behaviour the
 -- role demon follows, over a smaller tile coder of their own. horde_3v3.yaml and horde_5v5.yaml
 -- include this file after the role demon's config.
-local roles = {"FL", "FR", "EX1L", "EX1R", "EX1M", "ST", "WL", "WM", "WR", "BL", "BM", "BR"}
+local roles = {"FL", "FR", "EX1L", "EX1R", "ST", "EX1M", "WL", "WR", "WM", "BL", "BR", "BM"}  -- action k-1 (soccer/roles.h kChoosable)
 local cumulants = {
   ball_dx = "ball_dx",               -- ball progress per decision
   goal_for = "goal_for",             -- we score
