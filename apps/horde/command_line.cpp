@@ -2,14 +2,12 @@
 
 #include <algorithm>
 
+#include "apps/horde/commands.h"
 #include "apps/horde/multirun.h"
 #include "apps/horde/whole_number.h"
 
 namespace horde {
 namespace {
-
-const std::vector<std::string> kCommands = {"run",    "sweep", "run-cell",     "report", "evaluate", "plot",
-                                            "check",  "print-config", "diff",   "list",     "help", "version"};
 
 bool is_override(const std::string& arg) {
   if (arg.empty()) return false;
@@ -32,13 +30,30 @@ std::size_t parse_index(const std::string& flag, const std::string& text) {
   }
 }
 
+// "OPTION goes with COMMANDS" when `row` does not take `option` (the table says which do).
+void check_taken(const Subcommand& row, bool given, const std::string& option, const std::string& what,
+                 const std::string& why = "") {
+  if (given && !row.takes(option)) throw UsageError(what + " with " + commands_taking(option) + why);
+}
+
+// The row's positional count (and overrides, when it refuses them): its wrong_args message.
+void check_arguments(const Subcommand& row, const CommandLine& c) {
+  if (row.wrong_args.empty()) return;
+  const std::size_t n = c.positional.size();
+  const bool refused = row.overrides == Subcommand::Overrides::refused && !c.overrides.empty();
+  if (n >= row.min_args && n <= row.max_args && !refused) return;
+  std::string message = row.wrong_args;
+  if (const auto at = message.find("{count}"); at != std::string::npos) message.replace(at, 7, std::to_string(n));
+  throw UsageError(message);
+}
+
 // The checks of the sweep-related commands and options.
-void check_sweep_options(const CommandLine& c) {
+void check_sweep_options(const Subcommand& row, const CommandLine& c) {
   const bool sweeping = c.command == "sweep" || (c.command == "run" && c.multirun);
   if (c.jobs && !sweeping) throw UsageError("--jobs goes with sweep (or run -m)");
   if (!c.emit.empty() && !sweeping) throw UsageError("--emit goes with sweep");
-  if (c.index && c.command != "run-cell") throw UsageError("--index goes with run-cell");
-  if (c.multirun && c.command != "run" && c.command != "sweep") throw UsageError("-m goes with run or sweep");
+  check_taken(row, c.index.has_value(), "--index", "--index goes");
+  check_taken(row, c.multirun, "-m", "-m goes");
   if (sweeping && c.resume.empty() && c.positional.size() != 1)
     throw UsageError(c.command + ": expected one SWEEP file or BASE config, got " + std::to_string(c.positional.size()));
   if (sweeping && !c.resume.empty() && !c.positional.empty())
@@ -47,86 +62,18 @@ void check_sweep_options(const CommandLine& c) {
     throw UsageError("sweep --resume DIR: the sweep continues as recorded in DIR (no overrides, --out or --emit)");
   if (c.command == "run-cell" && (c.positional.size() != 1 || !c.index))
     throw UsageError("run-cell: expected MANIFEST --index I");
-  if (c.command == "report" && c.positional.empty()) throw UsageError("report: expected one or more sweep or run folders");
 }
 
-// The help text's command lines: the command each block belongs to, and the block.
-const std::vector<std::pair<std::string, std::string>> kUsage = {
-    {"run",
-     "  run CONFIG [overrides] [--out DIR] [--threads N] [--quiet]\n"
-     "                         learn every demon of CONFIG; results in <run.record.folder>/<config>/<time>/\n"
-     "                         (run.record.folder defaults to runs; or --out DIR); a config error makes no folder\n"},
-    {"run",
-     "  run --resume DIR [run.steps=N | run.episodes=N | environment.games=N] [--threads N] [--quiet]\n"
-     "                         continue an interrupted run from its last checkpoint (run.checkpoint_every);\n"
-     "                         with a larger length, extend a run that is done\n"},
-    {"run",
-     "  run -m CONFIG key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
-     "                         the same as sweep: one run per combination and seed\n"},
-    {"sweep",
-     "  sweep SWEEP.yaml [--jobs N] [--out DIR]    run every (variant, seed) cell of a sweep file, N at a time,\n"
-     "                         into sweeps/<name>/<time>/ (or --out); then print and write the report\n"},
-    {"sweep",
-     "  sweep BASE.yaml -m key=a,b,c run.seed='range(1,6)' [--jobs N] [--out DIR]\n"
-     "                         a sweep from the command line (comma lists, range(a,b[,step]), choice(a,b); grid)\n"},
-    {"sweep", "  sweep --resume DIR [--jobs N]    rerun only the cells of a sweep folder that are not done\n"},
-    {"sweep", "  sweep SWEEP.yaml --emit FILE     write the cell list (JSONL) and the sweep folder, run nothing\n"},
-    {"run-cell",
-     "  run-cell MANIFEST --index I      run cell I of a manifest into its sweep folder (Slurm arrays, GNU parallel)\n"},
-    {"report",
-     "  report DIR [DIR ...] [--out DIR] compare sweep or run folders: mean, sd, 95 % CI, paired t-test vs the base;\n"
-     "                         writes report.md, report.csv and curves.png (each variant, mean and 95 % band)\n"},
-    {"evaluate",
-     "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
-     "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
-     "                         held-out games (default 100 from game 1000000) beside its baseline\n"},
-    {"plot",
-     "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
-     "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
-     "                         bin beside its baseline, else a metrics.csv metric per demon; runs overlaid\n"},
-    {"check", "  check CONFIG [overrides]          validate and show what compiles: demons, feature maps, banks, memory\n"},
-    {"print-config",
-     "  print-config CONFIG [overrides] [--provenance]\n"
-     "                         the resolved config as canonical YAML (with the origin of every value)\n"},
-    {"diff",
-     "  diff A B [overrides] [--side a|b] key-by-key difference of two resolved configs (files or run folders);\n"
-     "                         overrides apply to both sides, or to one with --side (what an override changes:\n"
-     "                         diff C C --side b key=value); exits 0 when equal, 1 when they differ, 2 on bad\n"
-     "                         input (as diff(1))\n"},
-    {"list", "  list [SECTION]                   registered learners, policies, functions, feature maps, environments,\n"
-             "                         and the run: keys (SECTION: learners, policies, questions, answers, features,\n"
-             "                         environments or run)\n"},
-    {"list", "  list keys CONFIG [overrides]     every key path of the resolved config (for completion and scripts)\n"},
-    {"help", "  help [COMMAND]                   this text (COMMAND --help: that command's lines only)\n"},
-    {"version", "  --version                        the program's version and the git commit it was built from\n"},
-};
-
-const char* const kOverridesHelp =
-    "overrides (Hydra style): key=value sets an existing key, +key=value adds one, ++key=value sets or adds,\n"
-    "~key deletes; paths are dotted, lists by index or by name: demons.role.answer.lambda=0.4, demons[0].name=x\n";
-
-// Whether a command takes overrides (its help then ends with how to write them).
-bool takes_overrides(const std::string& command) {
-  return command == "run" || command == "sweep" || command == "check" || command == "print-config" || command == "diff";
+// "run, sweep, run-cell, ..., list, help, --version": what may follow `horde`.
+std::string command_names() {
+  std::string names;
+  for (const Subcommand& s : subcommands()) names += (names.empty() ? "" : ", ") + (s.name == "version" ? "--version" : s.name);
+  return names;
 }
 
 bool is_help_flag(const std::string& arg) { return arg == "--help" || arg == "-h"; }
 
 }  // namespace
-
-std::string usage() {
-  std::string text = "usage: horde COMMAND [ARGS] [key=value ...] [options]\n\ncommands:\n";
-  for (const auto& [command, lines] : kUsage) text += lines;
-  return text + "\n" + kOverridesHelp;
-}
-
-std::string command_usage(const std::string& command) {
-  std::string text = "usage:\n";
-  for (const auto& [name, lines] : kUsage)
-    if (name == command) text += lines;
-  if (takes_overrides(command)) text += std::string("\n") + kOverridesHelp;
-  return text;
-}
 
 CommandLine parse_command_line(int argc, char** argv) {
   CommandLine c;
@@ -134,10 +81,9 @@ CommandLine parse_command_line(int argc, char** argv) {
   c.command = argv[1];
   if (is_help_flag(c.command)) c.command = "help";
   if (c.command == "--version") c.command = "version";
-  if (std::find(kCommands.begin(), kCommands.end(), c.command) == kCommands.end())
-    throw UsageError("unknown command '" + c.command +
-                     "' (expected one of: run, sweep, run-cell, report, evaluate, plot, check, print-config, diff, "
-                     "list, help, --version)");
+  const Subcommand* found = find_subcommand(c.command);
+  if (!found) throw UsageError("unknown command '" + c.command + "' (expected one of: " + command_names() + ")");
+  const Subcommand& row = *found;
   c.args.assign(argv, argv + argc);
   // COMMAND --help, wherever it stands: that command's help, whatever else the line holds.
   for (int i = 2; i < argc; ++i) {
@@ -148,7 +94,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (c.command == "help" || c.command == "version") {
     if (c.command == "help" && argc == 3 && is_help_flag(argv[2])) return c;
     if (argc > 3 || (argc == 3 && (c.command == "version" ||
-                                   std::find(kCommands.begin(), kCommands.end(), argv[2]) == kCommands.end())))
+                                   !find_subcommand(argv[2]))))
       throw UsageError(c.command == "version" ? "--version takes no arguments"
                                               : "help: expected at most one COMMAND, got '" + std::string(argv[2]) + "'");
     if (argc == 3) c.positional.push_back(argv[2]);
@@ -203,17 +149,15 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.positional.push_back(arg);
     }
   }
-  const std::vector<std::string> writes_out = {"run", "sweep", "report", "evaluate", "plot"};
-  if (out_given && std::find(writes_out.begin(), writes_out.end(), c.command) == writes_out.end())
-    throw UsageError("--out goes with run, sweep, report, evaluate or plot (" + c.command + " writes no files)");
-  check_sweep_options(c);
+  check_taken(row, out_given, "--out", "--out goes", " (" + c.command + " writes no files)");
+  check_sweep_options(row, c);
   if (!c.resume.empty() && c.command == "sweep") return c;
   if (c.command == "run" && c.multirun) {
     if (!c.resume.empty()) throw UsageError("run -m: use sweep --resume DIR to continue a sweep");
     return c;
   }
   if (!c.resume.empty()) {
-    if (c.command != "run") throw UsageError("--resume goes with run or sweep");
+    check_taken(row, true, "--resume", "--resume goes");
     if (!c.positional.empty())
       throw UsageError("run --resume DIR: expected no CONFIG (the run continues with the config recorded in DIR), got '" +
                        c.positional[0] + "'");
@@ -222,24 +166,16 @@ CommandLine parse_command_line(int argc, char** argv) {
         throw UsageError("run --resume DIR: the run continues with the config recorded in DIR; the only overrides "
                          "allowed make it longer (run.steps=N, run.episodes=N, environment.games=N), got '" + o + "'");
   }
-  if (!c.metric.empty() && c.command != "plot") throw UsageError("--metric goes with plot");
-  if (c.command == "plot" && (c.positional.empty() || !c.overrides.empty()))
-    throw UsageError("plot: expected one or more RUN_DIRs and no overrides");
-  if ((c.games || c.first_game) && c.command != "evaluate") throw UsageError("--games and --first-game go with evaluate");
-  if (c.command == "evaluate" && (c.positional.size() != 1 || !c.overrides.empty()))
-    throw UsageError("evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides");
-  const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";
-  if (needs_one && c.positional.size() != 1 && !(c.command == "run" && !c.resume.empty()))
-    throw UsageError(c.command + ": expected one CONFIG file, got " + std::to_string(c.positional.size()));
-  if (c.side != "both" && c.command != "diff") throw UsageError("--side goes with diff");
-  if (c.command == "diff" && c.positional.size() != 2)
-    throw UsageError("diff: expected two CONFIG files, got " + std::to_string(c.positional.size()));
+  check_taken(row, !c.metric.empty(), "--metric", "--metric goes");
+  check_taken(row, c.games || c.first_game, "--games", "--games and --first-game go");
+  if (c.resume.empty()) check_arguments(row, c);  // a resumed run takes its config from the folder
+  check_taken(row, c.side != "both", "--side", "--side goes");
   const bool list_keys = c.command == "list" && !c.positional.empty() && c.positional[0] == "keys";
   if (list_keys && c.positional.size() != 2) throw UsageError("list keys: expected one CONFIG file");
   if (c.command == "list" && !list_keys && (c.positional.size() > 1 || !c.overrides.empty()))
     throw UsageError("list: expected at most one SECTION");
   if (!c.out.empty() && !c.resume.empty()) throw UsageError("--out and --resume exclude each other");
-  if (c.provenance && c.command != "print-config") throw UsageError("--provenance goes with print-config");
+  check_taken(row, c.provenance, "--provenance", "--provenance goes");
   return c;
 }
 

@@ -16,8 +16,7 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string command;                 // run, sweep, run-cell, report, evaluate, plot, check, print-config, diff,
-                                       // list, help, version (--version)
+  std::string command;                 // a name of the subcommand table (commands.h; version: --version)
   bool help = false;                   // COMMAND --help: print that command's usage, run nothing
   std::vector<std::string> args;       // argv as given, the program first (recorded by sweeps)
   std::vector<std::string> positional; // config paths (diff: two), list: a section, report/plot: folders, help: a command
@@ -43,10 +42,5 @@ CommandLine parse_command_line(int argc, char** argv);
 // True for an override that only makes a run longer (run.steps, run.episodes, environment.games):
 // the ones `run --resume DIR` accepts, to extend a run.
 bool extends_run(const std::string& override_text);
-
-// The help text.
-std::string usage();
-// The usage lines of one command (`horde COMMAND --help`, `horde help COMMAND`).
-std::string command_usage(const std::string& command);
 
 }  // namespace horde
