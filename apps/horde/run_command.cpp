@@ -18,6 +18,7 @@
 #include "apps/horde/json_file.h"
 #include "apps/horde/load_horde.h"
 #include "apps/horde/multirun.h"
+#include "apps/horde/run_session.h"
 #include "apps/horde/progress.h"
 #include "apps/horde/recorded_config.h"
 #include "apps/horde/run_record.h"
@@ -34,40 +35,18 @@
 #include "soccer/soccer_roles.h"
 
 namespace horde {
+
+bool wants_rupee(const RunSettings& run) {
+  return std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end();
+}
+
+void require_checkpointable(const RunSettings& run, const Environment& env) {
+  if (run.checkpoint_every > 0 && !env.checkpointable())
+    throw UsageError("run.checkpoint_every = " + std::to_string(run.checkpoint_every) + ": the environment '" +
+                     env.name() + "' cannot be checkpointed; set run.checkpoint_every=0");
+}
+
 namespace {
-
-struct Totals {
-  std::uint64_t steps = 0, episodes = 0;
-  double seconds = 0;
-  std::vector<double> abs_delta_sum;  // per demon, Σ|δ|
-  std::vector<std::uint64_t> episode_lengths;
-};
-
-// What one run (fresh or resumed) works with while it learns.
-struct Session {
-  Session(RunRecord r, LoadedHorde l) : record(std::move(r)), loaded(std::move(l)) {}
-  RunRecord record;
-  LoadedHorde loaded;
-  RunSettings run;
-  std::uint64_t config_hash = 0;  // of the resolved config.yaml: checkpoints carry it
-  std::unique_ptr<Horde> horde;
-  std::unique_ptr<ExperienceWriter> experience;
-  std::unique_ptr<MetricsWriter> metrics;
-  Totals totals;
-  std::int64_t checkpoint_step = -1;  // step of the last checkpoint written or resumed from
-  bool resumed = false;
-  std::unique_ptr<EpisodeLog> episode_log;  // the control demons' returns per episode
-  std::unique_ptr<CsvLog> episodes;         // episodes.csv
-  std::unique_ptr<CsvLog> timing;           // timing.csv: step,wall_time every log interval
-  std::unique_ptr<ConsoleLog> console;      // console.log: a copy of what the run prints
-  IntervalMeans means;                      // run.log.means: the metrics' sums since the last log line
-  std::chrono::steady_clock::time_point heartbeat = std::chrono::steady_clock::now();  // status.json last written
-};
-
-// Where the run's files stood at a checkpoint (bytes; the experience also in records).
-struct FileOffsets {
-  std::uint64_t metrics = 0, experience = 0, experience_records = 0, episodes = 0, timing = 0;
-};
 
 // Seconds of learning: those of the run before this process (resumed runs) plus this process's.
 class RunClock {
@@ -82,9 +61,6 @@ class RunClock {
   std::chrono::steady_clock::time_point start_;
 };
 
-bool wants_rupee(const RunSettings& run) {
-  return std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end();
-}
 
 // timing.csv: one row "step,wall_time" (seconds since the run began, 3 decimals).
 void write_timing(CsvLog& timing, std::uint64_t step, double seconds) {
@@ -141,24 +117,6 @@ void write_summary(const RunRecord& record, const Horde& horde, const Environmen
   record.write_text("summary.json", json_text(json));
 }
 
-// The run's own part of a checkpoint, after the Horde's: totals, episode returns and where
-// the files stood.
-template <class Archive>
-void run_fields(Archive& a, Totals& totals, FileOffsets& files, EpisodeLog& episodes, IntervalMeans& means) {
-  a.section("run");
-  a.io(totals.steps);
-  a.io(totals.episodes);
-  a.io(totals.seconds);
-  a.io(totals.abs_delta_sum);
-  a.io(totals.episode_lengths);
-  a.io(files.metrics);
-  a.io(files.experience);
-  a.io(files.experience_records);
-  a.io(files.episodes);
-  a.io(files.timing);
-  episodes.fields(a);
-  means.fields(a);
-}
 
 // checkpoint/state.bin: the whole Horde, then the run's totals and file offsets. Replaced
 // atomically, so the previous checkpoint survives a crash while this one is written.
@@ -270,8 +228,20 @@ void print_outcome(const Session& s, const std::string& status, const std::strin
   std::cout << "results: " << s.record.folder().string() << "\n";
 }
 
-// The step loop, shared by fresh and resumed runs; writes summary.json and status.json. The
-// exit status: 0 done, 1 failed, 130 interrupted.
+// A hint when an override that failed looks like a multirun list (`run.seed=1,2,3` without -m).
+void hint_multirun(const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    const auto parts = split_override(o);
+    std::string error;
+    if (parts && sweep_values(parts->second, &error)) {
+      std::cerr << "note: '" << o << "' sets one value; to run once per value, add -m (horde run -m CONFIG " << o << ")\n";
+      return;
+    }
+  }
+}
+
+}  // namespace
+
 int learn(Session& s, const CommandLine& c) {
   Horde& horde = *s.horde;
   const RunSettings& run = s.run;
@@ -307,86 +277,6 @@ int learn(Session& s, const CommandLine& c) {
   if (status == "interrupted") return kInterruptedExit;
   return status == "done" ? 0 : 1;
 }
-
-// Fails before the first step when checkpoints are asked for and the environment cannot give them.
-void require_checkpointable(const RunSettings& run, const Environment& env) {
-  if (run.checkpoint_every > 0 && !env.checkpointable())
-    throw UsageError("run.checkpoint_every = " + std::to_string(run.checkpoint_every) + ": the environment '" +
-                     env.name() + "' cannot be checkpointed; set run.checkpoint_every=0");
-}
-
-// Refuses an extension that does not make a finished run longer (run.steps or run.episodes
-// beyond what it has done); a run that is not done may simply go on.
-void check_extension(const RunRecord& record, const RunSettings& run, const Horde& horde) {
-  if (record.status() != "done") return;
-  const bool more_steps = run.steps > horde.steps(), more_episodes = run.episodes > horde.episodes();
-  const bool unbounded = run.steps == 0 && run.episodes == 0;
-  if (!more_steps && !more_episodes && !unbounded)
-    throw UsageError(record.folder().string() + ": the run is done after " + std::to_string(horde.steps()) + " steps and " +
-                     std::to_string(horde.episodes()) + " episodes; to extend it, give a larger run.steps or run.episodes");
-}
-
-int resume_run(const CommandLine& c) {
-  RunRecord record = RunRecord::reopen(c.resume, !c.overrides.empty());
-  ResumedConfig config = load_resumed_config(record, c.overrides);
-  if (auto* soccer = dynamic_cast<const soccer::SoccerRolesEnvironment*>(config.loaded.compiled.environment.get()))
-    return resume_role_series(c, std::move(record), config, *soccer);
-  Session s(std::move(record), std::move(config.loaded));
-  s.config_hash = config.checkpoint_hash;
-  s.resumed = true;
-  s.run = s.loaded.compiled.run;
-  if (c.threads) s.run.threads = *c.threads;
-  Environment& env = *s.loaded.compiled.environment;
-  require_checkpointable(s.run, env);
-  // Everything is read and checked before the folder is touched: a bad checkpoint leaves it as it was.
-  StateReader in(s.record.checkpoint_file(), s.config_hash);
-  s.horde = std::make_unique<Horde>(*s.loaded.compiled.model, env, s.run.seed, s.run.threads);
-  if (auto* source = dynamic_cast<ActionSource*>(&env)) s.horde->set_action_source(source);
-  if (wants_rupee(s.run)) s.horde->monitor_rupee();
-  s.horde->load(in);
-  s.episode_log = std::make_unique<EpisodeLog>(s.horde->model());
-  FileOffsets files;
-  if (s.run.log_means) s.means.track(*s.horde, s.run.metrics);
-  run_fields(in, s.totals, files, *s.episode_log, s.means);
-  in.finish();
-  if (s.totals.abs_delta_sum.size() != s.horde->model().demons().size()) in.fail("the run totals do not match the demons");
-  if (!config.extension.empty()) check_extension(s.record, s.run, *s.horde);
-  s.checkpoint_step = static_cast<std::int64_t>(s.horde->steps());
-  record_extension(s.record, config);
-  s.config_hash = hash_name(config.yaml);  // the checkpoints from here on carry the config it goes on with
-  s.console = std::make_unique<ConsoleLog>(s.record.path("console.log"));
-  const std::string dropped = dropped_after_checkpoint(
-      {{s.record.path("metrics.csv"), files.metrics}, {s.record.path("episodes.csv"), files.episodes},
-       {s.record.path("timing.csv"), files.timing}, {s.record.path("experience.hxp"), files.experience}},
-      "step " + std::to_string(s.horde->steps()));
-  if (!dropped.empty()) std::cerr << dropped << "\n";
-  s.metrics = std::make_unique<MetricsWriter>(s.record.path("metrics.csv"), files.metrics);
-  s.episodes = std::make_unique<CsvLog>(s.record.path("episodes.csv"), files.episodes);
-  s.timing = std::make_unique<CsvLog>(s.record.path("timing.csv"), files.timing);
-  if (s.run.record_trajectory)
-    s.experience = std::make_unique<ExperienceWriter>(s.record.path("experience.hxp").string(), env.signals(),
-                                                      files.experience, files.experience_records);
-  const std::string what = config.extension.empty() ? "resumed" : "extended";
-  s.record.set_status("running", what + " at step " + std::to_string(s.horde->steps()), s.horde->steps(),
-                      s.checkpoint_step);
-  if (!c.quiet) std::cerr << (config.extension.empty() ? "resuming " : "extending ") << s.record.folder().string()
-                          << " at step " << s.horde->steps() << "\n";
-  return learn(s, c);
-}
-
-// A hint when an override that failed looks like a multirun list (`run.seed=1,2,3` without -m).
-void hint_multirun(const std::vector<std::string>& overrides) {
-  for (const std::string& o : overrides) {
-    const auto parts = split_override(o);
-    std::string error;
-    if (parts && sweep_values(parts->second, &error)) {
-      std::cerr << "note: '" << o << "' sets one value; to run once per value, add -m (horde run -m CONFIG " << o << ")\n";
-      return;
-    }
-  }
-}
-
-}  // namespace
 
 int run_command(const CommandLine& c) {
   if (!c.resume.empty()) return resume_run(c);
