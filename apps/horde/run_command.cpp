@@ -202,12 +202,7 @@ void close_records(Session& s, const RunClock& clock, std::string& status, std::
   });
   attempt([&] { finish_meta(s.record, status); });
   attempt([&] { write_summary(s.record, horde, *s.loaded.compiled.environment, s.totals, *s.episode_log, status); });
-  try {
-    s.record.set_status(status, reason, s.totals.steps, s.checkpoint_step);
-  } catch (const std::exception& e) {
-    status = "failed";
-    reason += std::string("; and the status cannot be recorded: ") + e.what();
-  }
+  record_final_status(s.record, status, reason, s.totals.steps, s.checkpoint_step);
 }
 
 // The console's last lines: totals, the mean episode length and returns over the last tenth.

@@ -287,12 +287,7 @@ int play_series(SeriesSession& s, std::int64_t games_bytes, std::int64_t baselin
   });
   attempt([&] { finish_meta(s.record, status); });
   attempt([&] { write_summary(s, status); });
-  try {
-    s.record.set_status(status, reason, s.games.size(), s.checkpoint_game);
-  } catch (const std::exception& e) {
-    status = "failed";
-    reason += std::string("; and the status cannot be recorded: ") + e.what();
-  }
+  record_final_status(s.record, status, reason, s.games.size(), s.checkpoint_game);
   const Tally all = tally(s.games, 0, s.games.size());
   std::cout << "series " << status << ": " << c.team << " against ";
   for (std::size_t k = 0; k < c.opponents.size(); ++k) std::cout << (k ? "/" : "") << c.opponents[k];
