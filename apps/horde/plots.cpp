@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "apps/horde/statistics.h"
+#include "apps/horde/summary_metrics.h"
 
 namespace horde {
 namespace fs = std::filesystem;
@@ -80,12 +81,9 @@ std::string label(const fs::path& run, std::size_t runs) {
 
 // The baseline a series folder played beside it (summary.json's baseline_team).
 std::string baseline_team(const fs::path& run) {
-  std::ifstream in(run / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "\"baseline_team\": \"";
-  const auto at = text.find(key);
-  if (at == std::string::npos) return "baseline";
-  return text.substr(at + key.size(), text.find('"', at + key.size()) - at - key.size());
+  const nlohmann::json summary = read_summary(run);
+  const auto team = summary.find("baseline_team");  // end() when the summary is missing or no object
+  return team != summary.end() && team->is_string() ? team->get<std::string>() : "baseline";
 }
 
 // Two panels: goal difference and win rate per bin; baselines dashed.
@@ -231,11 +229,9 @@ void plot_groups(const std::vector<CurveGroup>& groups, const fs::path& out, std
 }
 
 std::size_t bin_games_of(const fs::path& run) {
-  std::ifstream in(run / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "\"bin_games\": ";
-  const auto at = text.find(key);
-  return at == std::string::npos ? 20 : std::stoul(text.substr(at + key.size()));
+  const nlohmann::json summary = read_summary(run);
+  const auto bin = summary.find("bin_games");
+  return bin != summary.end() && bin->is_number_unsigned() ? bin->get<std::size_t>() : 20;
 }
 
 void plot_runs(const PlotRequest& r) {
