@@ -4,7 +4,8 @@
 #   source scripts/horde-completion.bash
 # It needs nothing but bash (no bash-completion helpers).
 
-# The subcommands and the options each takes.
+# The subcommands and the options each takes: the rows of apps/horde/commands.cpp (the table
+# every other list of them comes from; tests/apps/completion_table_test.cpp checks these).
 _horde_commands="run sweep run-cell report evaluate plot check print-config diff list help"
 _horde_sections="learners policies questions answers features environments run keys"
 # -g: bash-completion sources this file inside a function.
@@ -17,7 +18,7 @@ declare -gA _horde_options=(
   [plot]="--out --metric --help"
   [check]="--help"
   [print-config]="--provenance --help"
-  [diff]="--help"
+  [diff]="--side --help"
   [list]="--help"
   [help]=""
 )
@@ -75,6 +76,10 @@ _horde() {
       COMPREPLY=($(compgen -W "prediction td_error ude rupee" -- "$cur"))
       return 0
       ;;
+    --side)
+      COMPREPLY=($(compgen -W "a b both" -- "$cur"))
+      return 0
+      ;;
     --threads | --jobs | --games | --first-game | --index) return 0 ;;
   esac
   if [[ $cur == -* ]]; then
@@ -87,7 +92,7 @@ _horde() {
   for ((i = 2; i < COMP_CWORD; ++i)); do
     word=${COMP_WORDS[i]}
     case $word in
-      --out | --resume | --threads | --jobs | --emit | --index | --metric | --games | --first-game) ((++i)) ;;
+      --out | --resume | --threads | --jobs | --emit | --index | --metric | --side | --games | --first-game) ((++i)) ;;
       -*) ;;
       =) ((++i)) ;;
       *)

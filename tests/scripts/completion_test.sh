@@ -69,6 +69,9 @@ offers_not run configs/examples/m -- configs/examples/baird.yaml
 offers run configs/ex -- configs/examples
 offers check configs/examples/n -- configs/examples/nexting.lua
 offers diff "$mc" configs/examples/r -- configs/examples/random_walk.yaml
+offers_exactly diff "$mc" "$mc" --s -- --side
+offers_exactly diff "$mc" "$mc" --side "" -- a b both
+offers diff "$mc" --side b configs/examples/r -- configs/examples/random_walk.yaml
 # Keys of the config on the line: key=, ~key, +key=; demons by name.
 offers run "$mc" run.se -- run.seed=
 offers_exactly run "$mc" run.log.i -- run.log.interval=
