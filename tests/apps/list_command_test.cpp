@@ -1,9 +1,12 @@
 // `horde list` end to end: the run: section's keys (type, default, one-line doc, nested maps
 // indented), sections by name, `list keys CONFIG` (every key path of the resolved config, as
 // the bash completion offers them), and the located errors of bad sections and configs.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "tests/apps/cli_helpers.h"
 
@@ -11,6 +14,7 @@ namespace horde {
 namespace {
 
 using testing::config;
+using testing::read;
 using testing::Result;
 using testing::run_horde;
 
@@ -91,6 +95,54 @@ TEST_F(ListCommand, KeysOfNamesWithDotsUseBrackets) {
                                " 'demons[speed.soon].learner.alpha=0.25'");
   ASSERT_EQ(set.status, 0) << set.out;
   EXPECT_NE(set.out.find("alpha: 0.25"), std::string::npos) << set.out;
+}
+
+// The `run.KEY` and `run.KEY: VALUE` (VALUE one word) that `text` names in backquotes: each KEY must be a key path
+// of a resolved config (`list keys`), and `horde check` must take each KEY=VALUE, so that help
+// and docs cannot send a reader to a key that does not exist (the replay environment's help
+// once said `run.record: FILE`; the key is run.record.trajectory).
+void expect_run_keys_exist(const std::string& text, const std::string& where) {
+  const Result keys = run_horde("list keys " + config("random_walk.yaml"));
+  ASSERT_EQ(keys.status, 0) << keys.out;
+  const std::regex mention("`(run(\\.[a-z_]+)+)(: ([^` ]+))?`");  // a value is one word (not `run.hxp: byte 0: ...`)
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), mention); it != std::sregex_iterator(); ++it) {
+    const std::string key = (*it)[1], value = (*it)[4];
+    EXPECT_TRUE(has_line(keys.out, key)) << where << " names `" << key << "`, which is no key of a config";
+    if (value.empty()) continue;
+    const Result check = run_horde("check " + config("random_walk.yaml") + " '" + key + "=" + value + "'");
+    EXPECT_EQ(check.status, 0) << where << " says `" << key << ": " << value << "`:\n" << check.out;
+  }
+}
+
+TEST_F(ListCommand, RunKeysNamedByTheReplayHelpExist) {
+  const Result r = run_horde("list environments");
+  ASSERT_EQ(r.status, 0) << r.out;
+  // The replay entry: its line and its parameters' (indented deeper), up to the next type.
+  std::istringstream lines(r.out);
+  std::string replay;
+  bool inside = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  ", 0) == 0 && line[2] != ' ') inside = line.rfind("  replay: ", 0) == 0;
+    if (inside) replay += line + "\n";
+  }
+  ASSERT_FALSE(replay.empty()) << r.out;
+  ASSERT_NE(replay.find("`run.record.trajectory: true`"), std::string::npos) << "where the file comes from:\n" << replay;
+  expect_run_keys_exist(replay, "horde list environments (replay)");
+  expect_run_keys_exist(run_horde("list").out, "horde list");
+}
+
+TEST_F(ListCommand, RunKeyCheckCatchesTheOldReplayHelp) {
+  // The check itself fails on what the replay help once said, and on a key that is not there.
+  EXPECT_NONFATAL_FAILURE(expect_run_keys_exist("the file a run recorded (`run.record: FILE`)", "old help"),
+                          "old help says `run.record: FILE`");
+  EXPECT_NONFATAL_FAILURE(expect_run_keys_exist("`run.recording`", "a typo"),
+                          "a typo names `run.recording`, which is no key of a config");
+}
+
+TEST_F(ListCommand, RunKeysNamedByTheExperienceFormatExist) {
+  const std::string doc = read(std::string(HORDE_SOURCE_DIR) + "/docs/EXPERIENCE_FORMAT.md");
+  ASSERT_NE(doc.find("`run.record.trajectory: true`"), std::string::npos);
+  expect_run_keys_exist(doc, "docs/EXPERIENCE_FORMAT.md");
 }
 
 TEST_F(ListCommand, BadInputIsRefusedWithItsReason) {
