@@ -30,7 +30,7 @@ if(HORDE_TESTS AND TARGET horde-example-mountain-car)
     PASS_REGULAR_EXPRESSION "--episodes: expected an integer >= 1, got: many\nusage: horde-example-mountain-car")
 endif()
 
-# apps/horde: the `horde` program (run, sweep, run-cell, report, check, print-config, diff, list). A build-time step
+# apps/horde: the `horde` program (its subcommands: the table in apps/horde/commands.cpp). A build-time step
 # records the git commit and dirty flag for run records (meta.json).
 set(HORDE_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/horde_build_info.cpp)
 add_custom_target(horde_build_info
