@@ -10,6 +10,10 @@ if(NOT HORDE_CORE_ONLY)
   endforeach()
   # scripts/bench_targets.awk on fixed benchmark output: its table, exit statuses and messages.
   add_test(NAME scripts.bench_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_targets_test.sh)
+  # scripts/experiments.py (docs/EXPERIMENTS.md's table and plots) on a hand-made grid folder.
+  add_test(NAME scripts.experiments
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts/experiments_test.py)
+  set_tests_properties(scripts.experiments PROPERTIES LABELS apps TIMEOUT 120)
   # scripts/horde-completion.bash: completing real command lines in bash (COMP_WORDS, compgen).
   add_test(NAME scripts.completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/completion_test.sh
                                            $<TARGET_FILE:horde> ${PROJECT_SOURCE_DIR})
