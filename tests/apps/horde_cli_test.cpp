@@ -371,6 +371,18 @@ TEST_F(HordeCli, EvaluateFreezesTheLearnedRolesOnHeldOutGames) {
   EXPECT_EQ(usage.status, 2) << usage.out;
 }
 
+// Learning from the hand-tuned assignment (configs/experiments/demonstration_5v5.yaml): the
+// behaviour reads the environment's hand_tuned_role signal, and evaluate --policy greedy plays
+// the learned values, not the behaviour (which would replay the hand-tuned roles).
+TEST_F(HordeCli, ADemonstrationSeriesIsEvaluatedByItsGreedyPolicy) {
+  const std::string demo = std::string(HORDE_SOURCE_DIR) + "/configs/experiments/demonstration_5v5.yaml";
+  ASSERT_EQ(run_horde("run " + demo + " environment.games=1 run.checkpoint_every=1 --quiet --out " + at("demo")).status, 0);
+  const Result greedy = run_horde("evaluate " + at("demo") + " --games 1 --policy greedy --out " + at("greedy"));
+  ASSERT_EQ(greedy.status, 0) << greedy.out;
+  EXPECT_NE(greedy.out.find("(frozen, policy greedy)"), std::string::npos) << greedy.out;
+  EXPECT_NE(read(dir_ / "greedy/summary.json").find("\"policy\": \"greedy\""), std::string::npos);
+}
+
 // Learning curves as PNG: run.plot draws a series' curve into its folder; horde plot redraws
 // it, overlays folders, and plots a metric of any run; a folder that is no run is an error.
 TEST_F(HordeCli, PlotsAreWrittenAsPng) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "apps/horde/load_horde.h"
 #include "apps/horde/sweep_plan.h"
 #include "tests/apps/cli_helpers.h"
 
@@ -213,6 +214,15 @@ TEST(ShippedExperiments, ThePaperGridLoadsAndValidates) {
   EXPECT_EQ(plan->variants.size(), 27u);
   EXPECT_EQ(plan->seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
   EXPECT_EQ(plan_cells(*plan).size(), 135u);
+  // The lever configs beside it compile as they are.
+  std::size_t configs = 0;
+  for (const auto& e : fs::directory_iterator(std::string(HORDE_SOURCE_DIR) + "/configs/experiments")) {
+    if (is_sweep_file(e.path().string())) continue;
+    const LoadedHorde loaded = load_horde(e.path().string(), {}, true);
+    EXPECT_TRUE(loaded.ok()) << e.path() << "\n" << loaded.config.diagnostics.report();
+    ++configs;
+  }
+  EXPECT_GE(configs, 1u);
 }
 
 TEST(ShippedAblations, EveryOneLoadsAndValidates) {
