@@ -5,17 +5,15 @@
 //   w += α_w(δe − (wᵀφ)φ)
 // eᵀw and wᵀφ use w before this step's update (eᵀw is kept incrementally).
 // Weights are updated along the trace lazily (traced_weights.h): a step costs O(|features|)
-// plus the trace's evictions, not O(|e|); and while φ can be held (held_features.h: binary or
-// positive features, ρI > 0, an accumulating trace) only O(features that change). Const reads
-// may apply deferred updates internally (logically const), so one learner must not be used from
-// two threads at once.
+// plus the trace's evictions, not O(|e|). The runtime runs GTD(λ) demons in prediction banks
+// (core/banks/); this learner is their per-demon reference (tests/core/bank_comparison.h). Const
+// reads may apply deferred updates internally (logically const), so one learner must not be used
+// from two threads at once.
 #pragma once
 
-#include <cstdint>
 #include <span>
 #include <vector>
 
-#include "core/learners/held_features.h"
 #include "core/learners/lazy_trace.h"
 #include "core/learners/trace_params.h"
 #include "core/learners/traced_weights.h"
@@ -41,22 +39,15 @@ class GTDLambda {
   // One step with phi = φ(S_t), phi_next = φ(S_{t+1}) and t.rho = π(A_t|S_t)/π_b(A_t|S_t); returns δ.
   Real update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t);
 
-  std::span<const Real> weights() const;                     // v (applies deferred updates: O(|e|))
-  std::span<const Real> correction_weights() const;          // w (likewise)
-  void set_weights(std::span<const Real> v);                 // v = v (size memory)
-  const LazyTrace& trace() const;                            // e after the last update
+  std::span<const Real> weights() const { return vw_.theta_span(); }             // v (applies deferred updates: O(|e|))
+  std::span<const Real> correction_weights() const { return vw_.w_span(); }      // w (likewise)
+  void set_weights(std::span<const Real> v);                                     // v = v (size memory)
+  const LazyTrace& trace() const noexcept { return vw_.trace(); }                // e after the last update
   const GTDLambdaParams& params() const noexcept { return params_; }
-  std::uint64_t held_steps() const noexcept { return held_.held_steps(); }  // updates that took the held path
 
  private:
-  // update() with φ held; shift: LazyTrace::held_shift() of this step's decay (1 or a power of two).
-  Real held_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap, Real shift);
-  Real ordinary_update(const SparseVector& phi, const SparseVector& phi_next, const Transition& t, bool bootstrap);
-  void release() const { held_.release_all(vw_); }  // before any read from outside update()
-
   GTDLambdaParams params_;
-  mutable TracedWeights vw_;   // v, w and e, with deferred trace updates (mutable: see release())
-  mutable HeldFeatures held_;  // the entries of the last φ' while they can be held
+  TracedWeights vw_;  // v, w and e, with deferred trace updates
 };
 
 }  // namespace horde

@@ -54,7 +54,6 @@ void LazyTrace::clear_storage() noexcept {
   mark_.clear();
   touched_.clear();
   staged_count_ = 0;
-  held_stored_ = 0;
   restart_scale_and_sum();
 }
 
@@ -79,33 +78,14 @@ void LazyTrace::renormalise_storage() noexcept {
 bool LazyTrace::shift_bins(Real scale, int& low, int& high, int& p) const noexcept {
   if (!(scale > 0) || !std::isfinite(scale)) return false;
   p = std::ilogb(scale);  // scale = m·2^p, 1 <= m < 2
-  // Held entries (+∞, kHeld) stay in their bin: ∞·2^p = ∞. The others must all lie below it,
-  // and no other value may share it.
-  const std::size_t held = held_stored_;
-  const std::size_t others = index_.size() - held;
-  if (held != 0) {
-    const int held_bin = bin_of(kHeld);
-    if (others == 0 || bins_[static_cast<std::size_t>(held_bin)] != held || count_up_to(held_bin - 1) != others)
-      return false;
-  }
   // Times 2^p, a value moves by p·16 bins, as long as it stays in the bins of normal finite
   // values [16, 4080) (doubles: those of float range); zero, subnormals, NaN and the clamped
   // ends do not, so they must not be present.
   constexpr int kFirstNormal = 16, kFirstNonFinite = 255 * 16;
   low = lowest_bin_reaching(1);
-  high = lowest_bin_reaching(others);  // lowest, highest in use (the held bin aside)
+  high = lowest_bin_reaching(index_.size());  // lowest, highest in use
   const int by = p * kBinsPerOctave;
   return !(p < -126 || p > 127 || std::min(low, low + by) < kFirstNormal || std::max(high, high + by) >= kFirstNonFinite);
-}
-
-Real LazyTrace::held_shift(Real factor) const noexcept {
-  if (factor == 0 || index_.empty()) return 0;
-  const Real scale = scale_ * factor;  // as decay() computes it
-  if (needs_renormalising(scale)) {
-    int low, high, p;
-    return shift_bins(scale, low, high, p) ? std::ldexp(Real(1), p) : Real(0);
-  }
-  return steps_since_reset_ + 1 > kResetEvery ? Real(0) : Real(1);
 }
 
 Real LazyTrace::shift_storage() noexcept {
@@ -151,7 +131,6 @@ void LazyTrace::grow_staging(std::size_t room) {
 
 void LazyTrace::insert_staged(std::size_t k) {
   const Index i = staged_index_[k];
-  if (staged_value_[k] == kHeld) ++held_stored_;
   slot_[i] = static_cast<std::int32_t>(index_.size());
   index_.push_back(i);
   stored_.push_back(staged_value_[k]);

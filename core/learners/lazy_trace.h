@@ -132,7 +132,7 @@ class LazyTrace {
   void settle() { NoTraceListener l; settle(l); }
   // settle() in two halves, for a caller with work to overlap with the cache misses of the
   // evicted entries (begin_settle chooses them and starts loading their lines): in between,
-  // only reads (stored_at, pending, holdable, dot), no adds.
+  // only reads (stored_at, pending, dot), no adds.
   template <class L>
   void begin_settle(L& listener);
   template <class L>
@@ -184,32 +184,6 @@ class LazyTrace {
     for (std::size_t k = 0; k < n; ++k) f(index_[k], scale_ * stored_[k]);
   }
 
-  // ---- held entries (core/learners/held_features.h: GTD(λ)'s entries of the current φ) ----
-  // A held entry stays in the packed arrays, so it counts for the cap, but its holder keeps its
-  // stored value and pending update: here its stored value reads kHeld (+∞), which sits in the
-  // top bin, is never dead and never below an eviction scan's edges. While entries are held,
-  // only decay() when held_shift() is not 0, add-free settle() when evicts_only_below() the holder's
-  // floor, accumulate() and the calls below may be used; every other reader needs them released.
-  static constexpr Real kHeld = std::numeric_limits<Real>::infinity();
-  Real holdable(Index i) const noexcept;     // i's stored value (0 when absent) if hold() may take it, else NaN (held, staged)
-  Real holdable(Index i, double& pending) const noexcept;  // the same, and pending(i) when holdable, in one look-up
-  template <class L>
-  bool hold(Index i, L& listener);           // stored i: flushed, then held (true); absent i: held unborn (false), staged later by stage_held
-  void stage_held(Index i);                  // absent i joins this step's new entries as held (after decay, before settle)
-  void release(Index i, Real stored) noexcept;  // held i (stored or staged) takes this value, its weights up to date, touched now; unborn: absent again
-  // What decay(factor) will do to held entries: 1 when it only scales, 2^p when it also shifts
-  // the stored values by 2^p (shift_storage(), which keeps them held: the holder then scales
-  // its own), 0 when it would clear, restart, reset S or flush (release them first).
-  Real held_shift(Real factor) const noexcept;
-  // settle() would evict only entries below floor's bin (or none), so none of the held entries
-  // whose true |stored| is at least floor. Counts stored entries only: staged non-held ones make it stricter.
-  bool evicts_only_below(Real floor) const noexcept;
-  double sum() const noexcept { return accumulated_; }            // S
-  Real dead_below() const noexcept { return dead_below_; }        // an untouched entry with |stored| below it is dead (add() restarts it)
-  Real dead_below_after(Real factor) const noexcept {  // dead_below() after decay(factor), in today's stored units
-    return params_.threshold * (1 / (scale_ * factor));
-  }
-  Real inverse_scale() const noexcept { return inverse_scale_; }  // 1 / scale(): a value times it is in stored units
 
   std::size_t cap() const noexcept { return params_.cap; }
   Real threshold() const noexcept { return params_.threshold; }
@@ -220,7 +194,6 @@ class LazyTrace {
  private:
   static constexpr std::int32_t kAbsent = -1;        // slot_: not stored; <= -2: staged entry -2 - slot
   static constexpr std::int32_t kCounted = INT32_MIN; // slot_, inside add_gradient_rows: a row's first fresh slot, counted, not staged
-  static constexpr std::int32_t kUnborn = INT32_MIN + 1;  // slot_: held while absent (no staged entry reaches this number)
   static constexpr int kBinBits = 12;                // histogram of 4096 logarithmic bins
   static constexpr int kBins = 1 << kBinBits;
   static constexpr int kGroupBits = 6;               // bins are summed in groups of 64 for fast scans
@@ -322,8 +295,8 @@ class LazyTrace {
   // leave the normal range of the bins (zero, subnormal, NaN or infinite entries, or a shift
   // too large): then the caller flushes and renormalises by scale itself.
   Real shift_storage() noexcept;
-  // shift_storage()'s conditions at this scale: true with the bins in use [low, high] (held
-  // entries aside) and the exponent p of the shift, false when the shift cannot be made.
+  // shift_storage()'s conditions at this scale: true with the bins in use [low, high] and the
+  // exponent p of the shift, false when the shift cannot be made.
   bool shift_bins(Real scale, int& low, int& high, int& p) const noexcept;
   void shift_histogram(int low, int high, int by) noexcept;  // bins [low, high] (all in use) move by `by`; groups recounted
   void select_dead();                              // doomed_ = untouched entries below the threshold
@@ -402,9 +375,6 @@ class LazyTrace {
   bool uniform_marks_ = true;
   double uniform_mark_ = 0;
   bool settling_over_cap_ = false;      // between begin_settle and finish_settle: the cap evicts doomed_
-  // Held entries in the packed arrays (derived, not saved: none when saved). A genuine +∞ value
-  // counts as one too; under a shift it behaves as one (∞·2^p = ∞, its bin unchanged).
-  std::size_t held_stored_ = 0;
   void set_uniform_marks(double mark) noexcept {
     uniform_marks_ = true;
     uniform_mark_ = mark;
@@ -627,68 +597,6 @@ void LazyTrace::decay(Real factor, L& listener) {
   }
   inverse_scale_ = 1 / scale_;
   dead_below_ = params_.threshold * inverse_scale_;
-}
-
-inline Real LazyTrace::holdable(Index i) const noexcept {
-  double pending;
-  return holdable(i, pending);
-}
-
-inline Real LazyTrace::holdable(Index i, double& pending) const noexcept {
-  pending = 0;
-  const std::int32_t pos = slot_[i];
-  if (pos == kAbsent) return 0;
-  if (pos < 0) return std::numeric_limits<Real>::quiet_NaN();  // staged in this step, or held unborn
-  const std::size_t k = static_cast<std::size_t>(pos);
-  const Real s = stored_[k];
-  if (s == kHeld) return std::numeric_limits<Real>::quiet_NaN();
-  pending = static_cast<double>(s) * (accumulated_ - mark_[k]);
-  return s;
-}
-
-template <class L>
-bool LazyTrace::hold(Index i, L& listener) {
-  const std::int32_t pos = slot_[i];
-  if (pos < 0) {  // absent (holdable): marked, so that holdable() refuses it until it is released
-    slot_[i] = kUnborn;
-    return false;
-  }
-  const std::size_t k = static_cast<std::size_t>(pos);
-  if (!nothing_pending_) catch_up(k, i, listener);
-  count(bin_of(stored_[k]), -1);
-  count(bin_of(kHeld), +1);
-  stored_[k] = kHeld;
-  ++held_stored_;
-  return true;
-}
-
-inline void LazyTrace::stage_held(Index i) { stage(i, slot_[i], kHeld); }
-
-inline void LazyTrace::release(Index i, Real stored) noexcept {
-  const std::int32_t pos = slot_[i];
-  if (pos == kUnborn) {  // held while absent, never staged: its value is 0
-    slot_[i] = kAbsent;
-    return;
-  }
-  if (pos < 0) {  // staged in this step: settle() bins it
-    staged_value_[static_cast<std::size_t>(-2 - pos)] = stored;
-    return;
-  }
-  const std::size_t k = static_cast<std::size_t>(pos);
-  --held_stored_;
-  count(bin_of(kHeld), -1);
-  count(bin_of(stored), +1);
-  stored_[k] = stored;
-  mark_[k] = accumulated_;
-  note_mark(accumulated_);
-  touched_[k] = step_;
-}
-
-inline bool LazyTrace::evicts_only_below(Real floor) const noexcept {
-  const std::size_t total = index_.size() + staged_count_;
-  if (total <= params_.cap) return true;
-  const int bin = bin_of(floor);
-  return bin > 0 && count_up_to(bin - 1) >= total - params_.cap;
 }
 
 template <class L>
@@ -1023,7 +931,6 @@ template <class L>
   slot_[i] = static_cast<std::int32_t>(position);
   index_[position] = i;
   stored_[position] = staged_value_[k];
-  if (staged_value_[k] == kHeld) ++held_stored_;
   mark_[position] = accumulated_;  // settle() notes the mark once for all its insertions
   touched_[position] = step_;
 }

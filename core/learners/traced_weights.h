@@ -89,11 +89,8 @@ class TracedWeights {
   // actor's gradient rows; LazyTrace::add_gradient_rows, which stages no sure losers).
   void add_gradient_rows(const SparseVector& rows, Index count, Real c, const Real* g);
   void settle();                                 // threshold and cap
-  void begin_settle() { Listener l = listener(); e_.begin_settle(l); }    // settle() in two halves (LazyTrace::begin_settle):
-  void finish_settle() { Listener l = listener(); e_.finish_settle(l); }  // reads only in between (dot, theta_at)
   Real trace_dot_w() const noexcept { return static_cast<Real>(static_cast<double>(e_.scale()) * e_dot_w_); }  // eᵀw
   void update(Real delta);                       // θ += α_θ δ e, w += α_w δ e (deferred); counts the step
-  bool refresh_due() const noexcept { return (steps_ + 1) % kRefreshEvery == 0; }  // the next update() flushes all
   void add_theta(Index i, Real amount) noexcept { theta_[i] += amount; }  // θ_i += amount
 
   std::span<const Real> theta_span() const;      // θ, all pending updates applied (O(|e|) once)
@@ -108,12 +105,9 @@ class TracedWeights {
   // (nothing of it stays pending); before one, recompute_sums() (E = eᵀw over the w the others
   // changed). Between two such calls only one object may touch the weights.
   void share_weights_of(const TracedWeights& owner);
-  bool shares_weights_with(const TracedWeights& other) const noexcept { return theta_.same_storage(other.theta_); }
   void recompute_sums() { refresh(); }  // every pending update applied; E and Q exact from the weights as they are
 
  private:
-  friend class HeldFeatures;  // keeps the entries of φ out of the per-step bookkeeping (GTD(λ))
-
   static constexpr std::uint64_t kRefreshEvery = 1024;  // steps between exact recomputations of E, Q
 
   // Receives the deferred updates of e_ (see NoTraceListener).

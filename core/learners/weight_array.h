@@ -54,8 +54,6 @@ class WeightArray {
     shared_ = true;
   }
   bool shared() const noexcept { return shared_; }  // share() was called
-  // True when both use the same values (the same learner, or one shares the other's weights).
-  bool same_storage(const WeightArray& other) const noexcept { return store_ == other.store_; }
 
   Real* data() const noexcept { return data_; }
   std::size_t size() const noexcept { return size_; }

@@ -129,18 +129,6 @@ TEST(LearnersAgainstReference, GTDLambda) {
   EXPECT_GT(gtd.trace().evictions(), 1000u);
 }
 
-class GTDLambdaHeld : public ::testing::TestWithParam<test::HeldCase> {};
-
-TEST_P(GTDLambdaHeld, MatchesReference) { test::expect_held_gtd_matches_reference(GetParam(), 1e-9); }
-
-INSTANTIATE_TEST_SUITE_P(Cases, GTDLambdaHeld,
-                         ::testing::Values(test::HeldCase{"CapAndThreshold", 25, 1e-3, true, false},
-                                           test::HeldCase{"CapBinary", 25, 0, false, false},
-                                           test::HeldCase{"NoCapThreshold", 1000, 1e-3, true, false},
-                                           test::HeldCase{"TraceReadEveryStep", 25, 1e-3, true, true},
-                                           test::HeldCase{"ThresholdReachesStayingEntries", 25, 0.3, true, false}),
-                         [](const auto& info) { return std::string(info.param.name); });
-
 TEST(LearnersAgainstReference, EmphaticTD) {
   EmphaticTDParams p{kStates, 0.01, small_trace()};
   EmphaticTD etd(p);
