@@ -21,8 +21,7 @@ void LazyTrace::fields(Self& self, Archive& a) {
   a.io(self.stored_);
   a.io(self.mark_);
   a.io(self.touched_);
-  a.io(self.bins_);
-  a.io(self.groups_);
+  TraceHistogram::fields(self.histogram_, a);
   a.io(self.scale_);
   a.io(self.inverse_scale_);
   a.io(self.dead_below_);
@@ -45,8 +44,7 @@ void LazyTrace::load(StateReader& in) {
   fields(*this, in);
   uniform_marks_ = false;  // not saved: the next flush_all compares every mark
   const std::size_t n = index_.size();
-  if (stored_.size() != n || mark_.size() != n || touched_.size() != n || bins_.size() != kBins ||
-      groups_.size() != kGroups)
+  if (stored_.size() != n || mark_.size() != n || touched_.size() != n || !histogram_.well_formed())
     in.fail("inconsistent lazy trace (" + std::to_string(n) + " entries)");
   for (std::size_t k = 0; k < n; ++k) {
     if (index_[k] >= slot_.size()) in.fail("trace index " + std::to_string(index_[k]) + " out of range");
