@@ -7,6 +7,7 @@
 #include "answers/answer_functions.h"
 #include "core/horde/builders.h"
 #include "core/horde/horde.h"
+#include "core/horde/learner_kinds.h"
 #include "dsl/canonical_yaml.h"
 #include "dsl/lua/lua_function.h"
 #include "dsl/lua/lua_signal_function.h"
@@ -400,7 +401,7 @@ class Compiler {
       entry->build(params_of(learner), decl);
       const Spec& q = *d.find("question");
       const Spec& a = *d.find("answer");
-      const bool own_target = decl.learner == LearnerKind::greedy_gq || decl.learner == LearnerKind::off_pac;
+      const bool own_target = learner_kind(decl.learner).own_target;
       const std::string target = policy_ref(*q.find("target"), path.key("question").key("target"));
       if (!own_target) decl.target = target;
       else check_own_target(decl, target, *q.find("target"), path.key("question").key("target"));
@@ -441,7 +442,7 @@ class Compiler {
           .suggest(p->demon, demon_names());
       return;
     }
-    const bool greedy = decl.learner == LearnerKind::greedy_gq;
+    const bool greedy = !learner_kind(decl.learner).actor;  // a value controller's target is greedy, an actor's Gibbs
     const bool ok = p && p->demon == decl.name &&
                     (greedy ? p->kind == PolicyKind::greedy
                             : (p->kind == PolicyKind::gibbs || p->kind == PolicyKind::perturbed_gibbs));

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/horde/learner_kinds.h"
+
 namespace horde {
 
 EpisodeLog::EpisodeLog(const HordeModel& model) {
   const auto& demons = model.demons();
   for (std::size_t d = 0; d < demons.size(); ++d) {
-    const LearnerKind kind = demons[d].decl.learner;
-    if (kind != LearnerKind::greedy_gq && kind != LearnerKind::off_pac) continue;
+    if (!learner_kind(demons[d].decl.learner).own_target) continue;  // controllers: their returns
     demons_.push_back(static_cast<Index>(d));
     names_.push_back(demons[d].decl.name);
     rewards_.push_back(demons[d].reward);

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/horde/learner_kinds.h"
+
 namespace horde {
 namespace {
 
@@ -26,7 +28,7 @@ std::string mebibytes(double bytes) {
 double solo_weights(const HordeModel& model, const CompiledDemon& d) {
   const double rows = model.feature_maps()[d.features].map->memory();
   const double actions = static_cast<double>(model.actions());
-  if (d.decl.learner != LearnerKind::off_pac) return rows * actions;
+  if (!learner_kind(d.decl.learner).actor) return rows * actions;
   const Index actor = d.actor_features == kNone ? d.features : d.actor_features;
   return std::max(rows, static_cast<double>(model.feature_maps()[actor].map->memory()) * actions);
 }
@@ -55,7 +57,7 @@ double bank_bytes(const HordeModel& model, std::size_t b) {
 double solo_bytes(const HordeModel& model, Index id) {
   const CompiledDemon& d = model.demons()[id];
   const double rows = model.feature_maps()[d.features].map->memory();
-  if (d.decl.learner != LearnerKind::off_pac) return traced_weight_bytes(solo_weights(model, d), d.decl.trace.cap);
+  if (!learner_kind(d.decl.learner).actor) return traced_weight_bytes(solo_weights(model, d), d.decl.trace.cap);
   const Index actor = d.actor_features == kNone ? d.features : d.actor_features;
   const double actor_weights = static_cast<double>(model.feature_maps()[actor].map->memory()) *
                                static_cast<double>(model.actions());

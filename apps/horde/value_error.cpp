@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "apps/horde/sample_evaluation.h"
+#include "core/horde/learner_kinds.h"
 
 namespace horde {
 namespace {
@@ -35,8 +36,7 @@ std::vector<double> fixed_probabilities(const PolicyDecl& p, std::size_t actions
 std::optional<double> value_error(const Horde& horde, Index demon, const KnownDynamics& dynamics) {
   const HordeModel& model = horde.model();
   const CompiledDemon& d = model.demons().at(demon);
-  const LearnerKind kind = d.decl.learner;
-  if (kind != LearnerKind::td && kind != LearnerKind::gtd && kind != LearnerKind::emphatic_td) return std::nullopt;
+  if (learner_kind(d.decl.learner).solo()) return std::nullopt;  // state-value predictions only
   if (d.reward != model.reward_signal() || d.target == kNone) return std::nullopt;
   const auto gamma = constant_signal(model, d.gamma), z = constant_signal(model, d.z);
   if (!gamma || !z) return std::nullopt;

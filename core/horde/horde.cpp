@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/horde/learner_kinds.h"
 #include "core/horde/state_archive.h"
 #include "core/policies/epsilon_greedy_policy.h"
 #include "core/policies/fixed_policy.h"
@@ -51,10 +52,9 @@ bool finite(Real x) { return std::isfinite(static_cast<double>(x)); }
 }  // namespace
 
 struct Horde::Solo {
-  std::unique_ptr<GQLambda> gq;
-  std::unique_ptr<GreedyGQ> greedy;
-  std::unique_ptr<OffPAC> off_pac;
-  Real prediction = 0, delta = 0;  // of the last update
+  const LearnerKindInfo* kind;          // its row of learner_kinds()
+  std::unique_ptr<SoloLearner> learner;
+  Real prediction = 0, delta = 0;       // of the last update
 };
 
 DivergenceError::DivergenceError(std::string demon, std::string origin, std::uint64_t step, std::string what)
@@ -111,34 +111,15 @@ Horde::Horde(const HordeModel& model, std::uint64_t seed, std::size_t threads)
   for (Index id : model.solo_demons()) {
     const CompiledDemon& d = model.demons()[id];
     auto solo = std::make_unique<Solo>();
+    solo->kind = &learner_kind(d.decl.learner);
     const Index memory = model.feature_maps()[d.features].map->memory();
-    const auto alpha = static_cast<Real>(d.decl.alpha), alpha_w = static_cast<Real>(d.decl.alpha_w);
-    switch (d.decl.learner) {
-      case LearnerKind::gq: solo->gq = std::make_unique<GQLambda>(GQLambdaParams{memory, A, alpha, alpha_w, d.decl.trace}); break;
-      case LearnerKind::greedy_gq:
-        solo->greedy = std::make_unique<GreedyGQ>(GreedyGQParams{memory, A, alpha, alpha_w, d.decl.trace});
-        break;
-      case LearnerKind::off_pac: {
-        OffPACParams p;
-        p.critic_memory = memory;
-        p.actor_state_memory = model.feature_maps()[d.actor_features].map->memory();
-        p.actions = A;
-        p.alpha_v = alpha;
-        p.alpha_w = alpha_w;
-        p.alpha_u = static_cast<Real>(d.decl.alpha_u);
-        p.critic_trace = d.decl.trace;
-        p.actor_trace = d.decl.actor_trace;
-        p.actor_decay = d.decl.actor_decay;
-        solo->off_pac = std::make_unique<OffPAC>(p);
-        break;
-      }
-      default: break;
-    }
+    const Index actor_memory = solo->kind->actor ? model.feature_maps()[d.actor_features].map->memory() : 0;
+    solo->learner = solo->kind->make(SoloParams{d.decl, memory, actor_memory, A});
+    needs_next_policies_ |= solo->kind->needs_next_policies();
     solos_.push_back(std::move(solo));
   }
   for (std::size_t s = 0; s < solos_.size(); ++s) tasks_.emplace_back(kNone, s);
   set_initial_weights();
-  for (Index id : model.solo_demons()) needs_next_policies_ |= model.demons()[id].decl.learner == LearnerKind::gq;
   reports_.assign(model.demons().size(), DemonReport{});
   udes_.assign(model.demons().size(), Ude(static_cast<Real>(kUdeRate)));
 }
@@ -148,8 +129,7 @@ Horde::~Horde() = default;
 // The size of a demon's weight vector: φ's memory, times the actions for action values.
 static Index weight_memory(const HordeModel& model, const CompiledDemon& d) {
   const Index memory = model.feature_maps()[d.features].map->memory();
-  const bool action_values = d.decl.learner == LearnerKind::gq || d.decl.learner == LearnerKind::greedy_gq;
-  return action_values ? memory * static_cast<Index>(model.actions()) : memory;
+  return learner_kind(d.decl.learner).action_values ? memory * static_cast<Index>(model.actions()) : memory;
 }
 
 std::size_t Horde::rupee_bytes(const HordeModel& model) {
@@ -187,15 +167,15 @@ void Horde::update_rupee(Index demon) {
     return;
   }
   const Solo& solo = *solos_[d.slot];
-  if (solo.off_pac) {
-    reports_[demon].rupee = rupee.update(delta, phi, solo.off_pac->critic_trace());
+  if (!solo.kind->action_values) {
+    reports_[demon].rupee = rupee.update(delta, phi, solo.learner->trace());
     return;
   }
   SparseVector& phi_sa = rupee_phi_[demon];  // φ(S_t, A_t) in the interleaved layout i·A + a
   const Index A = static_cast<Index>(model_.actions());
   phi_sa.clear();
   for (std::size_t k = 0; k < phi.size(); ++k) phi_sa.push(phi.index(k) * A + action_, phi.value(k));
-  reports_[demon].rupee = rupee.update(delta, phi_sa, solo.gq ? solo.gq->trace() : solo.greedy->trace());
+  reports_[demon].rupee = rupee.update(delta, phi_sa, solo.learner->trace());
 }
 
 void Horde::set_initial_weights() {
@@ -221,10 +201,7 @@ void Horde::set_weights(Index id, const std::vector<double>& init) {
     return;
   }
   const std::vector<Real> weights(init.begin(), init.end());
-  Solo& solo = *solos_[d.slot];
-  if (solo.gq) solo.gq->set_weights(weights);
-  if (solo.greedy) solo.greedy->set_weights(weights);
-  if (solo.off_pac) solo.off_pac->set_critic_weights(weights);
+  solos_[d.slot]->learner->set_weights(weights);
 }
 
 void Horde::share_weights_of(Horde& owner) {
@@ -232,32 +209,18 @@ void Horde::share_weights_of(Horde& owner) {
   if (&owner == this) return;
   if (started_) throw std::logic_error("Horde::share_weights_of after begin(): call it before the first step");
   for (std::size_t b = 0; b < banks_.size(); ++b) banks_[b]->share_weights_of(*owner.banks_[b]);
-  for (std::size_t s = 0; s < solos_.size(); ++s) {
-    Solo& mine = *solos_[s];
-    const Solo& theirs = *owner.solos_[s];
-    if (mine.gq) mine.gq->share_weights_of(*theirs.gq);
-    if (mine.greedy) mine.greedy->share_weights_of(*theirs.greedy);
-    if (mine.off_pac) mine.off_pac->share_weights_of(*theirs.off_pac);
-  }
+  for (std::size_t s = 0; s < solos_.size(); ++s) solos_[s]->learner->share_weights_of(*owner.solos_[s]->learner);
   shares_weights_ = true;
 }
 
 void Horde::begin_turn() {
   for (auto& b : banks_) b->begin_turn();
-  for (auto& s : solos_) {
-    if (s->gq) s->gq->begin_turn();
-    if (s->greedy) s->greedy->begin_turn();
-    if (s->off_pac) s->off_pac->begin_turn();
-  }
+  for (auto& s : solos_) s->learner->begin_turn();
 }
 
 void Horde::end_turn() {
   for (auto& b : banks_) b->end_turn();
-  for (auto& s : solos_) {
-    if (s->gq) s->gq->end_turn();
-    if (s->greedy) s->greedy->end_turn();
-    if (s->off_pac) s->off_pac->end_turn();
-  }
+  for (auto& s : solos_) s->learner->end_turn();
 }
 
 std::span<const Real> Horde::policy(Index p) const noexcept {
@@ -302,10 +265,8 @@ void Horde::evaluate_policies(const std::vector<double>& signals, const std::vec
     std::fill(preferences_.begin(), preferences_.end(), Real(0));
     if (cp.demon != kNone) {
       const CompiledDemon& d = model_.demons()[cp.demon];
-      const Solo& solo = *solos_[d.slot];
-      if (solo.gq) solo.gq->action_values(features[d.features], preferences_);
-      if (solo.greedy) solo.greedy->action_values(features[d.features], preferences_);
-      if (solo.off_pac) solo.off_pac->preferences(features[d.actor_features], preferences_);
+      const SparseVector& psi = features[d.actor_features != kNone ? d.actor_features : d.features];
+      solos_[d.slot]->learner->action_values(features[d.features], psi, preferences_);
     }
     policy_objects_[p]->probabilities(preferences_, std::span<Real>(probs.data() + p * A, A));
   }
@@ -326,11 +287,7 @@ void Horde::choose_action() {
 
 void Horde::begin_episode() {
   for (auto& b : banks_) b->start_episode();
-  for (auto& s : solos_) {
-    if (s->gq) s->gq->start_episode();
-    if (s->greedy) s->greedy->start_episode();
-    if (s->off_pac) s->off_pac->start_episode();
-  }
+  for (auto& s : solos_) s->learner->start_episode();
 }
 
 void Horde::start() {
@@ -413,18 +370,14 @@ void Horde::learn(const TimeStep& ts) {
     tr.gamma_next = terminal ? Real(0) : static_cast<Real>(next_signals_[d.gamma]);
     tr.lambda_next = static_cast<Real>(next_signals_[d.lambda]);
     const SparseVector& phi = features_[d.features];
-    const SparseVector& phi_next = next_features_[d.features];
-    if (solo.gq) {
+    std::span<const Real> next_target;
+    if (!solo.kind->own_target) {  // a target policy the question names
       tr.rho = rho_for(d.target);
-      solo.prediction = solo.gq->predict(phi, action_);
-      solo.delta = solo.gq->update(phi, action_, std::span<const Real>(next_probs_.data() + d.target * A, A), phi_next, tr);
-    } else if (solo.greedy) {
-      solo.prediction = solo.greedy->predict(phi, action_);
-      solo.delta = solo.greedy->update(phi, action_, behaviour_prob_, phi_next, tr);
-    } else {
-      solo.prediction = solo.off_pac->predict(phi);
-      solo.delta = solo.off_pac->update(phi, phi_next, features_[d.actor_features], action_, behaviour_prob_, tr);
+      next_target = std::span<const Real>(next_probs_.data() + d.target * A, A);
     }
+    const SparseVector& psi = features_[d.actor_features != kNone ? d.actor_features : d.features];
+    solo.prediction = solo.learner->predict(phi, action_);
+    solo.delta = solo.learner->update(SoloStep{phi, next_features_[d.features], psi, action_, behaviour_prob_, next_target, tr});
   });
   for (std::size_t b = 0; b < banks_.size(); ++b) {
     const auto& ids = model_.banks()[b].demons;
@@ -509,20 +462,13 @@ Real Horde::predict(Index demon) const {
   const CompiledDemon& d = model_.demons()[demon];
   const SparseVector& phi = features_[d.features];
   if (d.bank != kNone) return banks_[d.bank]->predict(phi, d.slot);
-  const Solo& solo = *solos_[d.slot];
-  if (solo.gq) return solo.gq->predict(phi, action_);
-  if (solo.greedy) return solo.greedy->predict(phi, action_);
-  return solo.off_pac->predict(phi);
+  return solos_[d.slot]->learner->predict(phi, action_);
 }
 
 Real Horde::weight(Index demon, std::size_t i) const {
   const CompiledDemon& d = model_.demons()[demon];
   if (d.bank != kNone) return banks_[d.bank]->weight(i, d.slot);
-  const Solo& solo = *solos_[d.slot];
-  const std::span<const Real> w = solo.gq       ? solo.gq->weights()
-                                  : solo.greedy ? solo.greedy->weights()
-                                                : solo.off_pac->critic_weights();
-  return w[i];
+  return solos_[d.slot]->learner->weights()[i];
 }
 
 std::size_t Horde::weight_size(Index demon) const { return weight_memory(model_, model_.demons()[demon]); }
@@ -530,8 +476,7 @@ std::size_t Horde::weight_size(Index demon) const { return weight_memory(model_,
 std::span<const Real> Horde::solo_weights(Index demon) const {
   const CompiledDemon& d = model_.demons()[demon];
   if (d.bank != kNone) return {};
-  const Solo& solo = *solos_[d.slot];
-  return solo.gq ? solo.gq->weights() : solo.greedy ? solo.greedy->weights() : solo.off_pac->critic_weights();
+  return solos_[d.slot]->learner->weights();
 }
 
 void Horde::copy_weights(Index demon, std::span<Real> out) const {
@@ -597,9 +542,7 @@ void Horde::fields(Self& self, Archive& a) {
   for (auto& solo : self.solos_) {
     a.io(solo->prediction);
     a.io(solo->delta);
-    if (solo->gq) a.object(*solo->gq);
-    if (solo->greedy) a.object(*solo->greedy);
-    if (solo->off_pac) a.object(*solo->off_pac);
+    a.object(*solo->learner);
   }
   a.io(self.action_);
   a.io(self.behaviour_prob_);

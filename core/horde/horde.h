@@ -14,9 +14,6 @@
 #include "core/environments/environment.h"
 #include "core/horde/model.h"
 #include "core/horde/thread_pool.h"
-#include "core/learners/gq_lambda.h"
-#include "core/learners/greedy_gq.h"
-#include "core/learners/off_pac.h"
 #include "core/monitors/rupee.h"
 #include "core/monitors/ude.h"
 #include "core/policies/policy.h"
@@ -128,7 +125,7 @@ class Horde {
   void load(StateReader& in);
 
  private:
-  struct Solo;  // one gq / greedy_gq / off_pac learner and its scratch
+  struct Solo;  // one solo learner (learner_kinds.h: SoloLearner) and its scratch
 
   void observe(const TimeStep& ts, std::vector<double>& signals);     // env obs + runtime + derived signals
   void encode(const std::vector<double>& signals, std::vector<SparseVector>& features);

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/horde/learner_kinds.h"
+
 namespace horde {
 namespace {
 
@@ -69,16 +71,15 @@ std::vector<std::string> names_of(const std::vector<Decl>& decls) {
   return names;
 }
 
-bool is_prediction(LearnerKind k) {
-  return k == LearnerKind::td || k == LearnerKind::gtd || k == LearnerKind::emphatic_td;
-}
-
-PredictionKind prediction_kind(LearnerKind k) {
-  switch (k) {
-    case LearnerKind::td: return PredictionKind::td;
-    case LearnerKind::emphatic_td: return PredictionKind::emphatic;
-    default: return PredictionKind::gtd;
-  }
+// "gq, greedy_gq or off_pac": the kinds a greedy, ε-greedy or Gibbs policy may read.
+std::string policy_readable_kinds() {
+  std::vector<const char*> names;
+  for (const LearnerKindInfo& k : learner_kinds())
+    if (k.readable_by_policies()) names.push_back(k.name);
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return text;
 }
 
 void check_step_sizes(Compiler& c, const std::string& item, const DemonDecl& d) {
@@ -91,8 +92,9 @@ void check_step_sizes(Compiler& c, const std::string& item, const DemonDecl& d) 
       c.error(item, d.name, field, "step size " + std::to_string(x) + ": expected a finite value >= 0");
   };
   positive(d.alpha, "learner.alpha");
-  if (d.learner != LearnerKind::td && d.learner != LearnerKind::emphatic_td) non_negative(d.alpha_w, "learner.alpha_w");
-  if (d.learner == LearnerKind::off_pac) positive(d.alpha_u, "learner.alpha_u");
+  const LearnerKindInfo& kind = learner_kind(d.learner);
+  if (kind.has_w) non_negative(d.alpha_w, "learner.alpha_w");
+  if (kind.actor) positive(d.alpha_u, "learner.alpha_u");
 }
 
 // initial_weights, when given, has one finite value per weight: φ's features, times the
@@ -103,7 +105,7 @@ void check_initial_weights(Compiler& c, const std::string& item, const DemonDecl
     c.error(item, d.name, "learner.initial_value", "give initial_weights or initial_value, not both");
   if (!std::isfinite(d.initial_value)) c.error(item, d.name, "learner.initial_value", "must be finite");
   if (d.initial_weights.empty() || !map) return;
-  const bool action_values = d.learner == LearnerKind::gq || d.learner == LearnerKind::greedy_gq;
+  const bool action_values = learner_kind(d.learner).action_values;
   const std::size_t expected = static_cast<std::size_t>(map->memory()) * (action_values ? actions : 1);
   if (d.initial_weights.size() != expected) {
     std::string what = "has " + std::to_string(d.initial_weights.size()) + " values: expected " +
@@ -124,18 +126,6 @@ void check_initial_weights(Compiler& c, const std::string& item, const DemonDecl
 
 ModelErrors::ModelErrors(std::vector<ModelError> errors)
     : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
-
-const char* learner_kind_name(LearnerKind kind) noexcept {
-  switch (kind) {
-    case LearnerKind::td: return "td";
-    case LearnerKind::gtd: return "gtd";
-    case LearnerKind::emphatic_td: return "emphatic_td";
-    case LearnerKind::gq: return "gq";
-    case LearnerKind::greedy_gq: return "greedy_gq";
-    case LearnerKind::off_pac: return "off_pac";
-  }
-  return "?";
-}
 
 const char* policy_kind_name(PolicyKind kind) noexcept {
   switch (kind) {
@@ -184,18 +174,18 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
     CompiledDemon cd;
     cd.decl = d;
     cd.features = c.lookup(feature_names, d.features, "feature map", item, d.name, "answer.features");
-    if (d.learner == LearnerKind::off_pac)
+    const LearnerKindInfo& kind = learner_kind(d.learner);
+    if (kind.actor)
       cd.actor_features = d.actor_features.empty()
                               ? cd.features
                               : c.lookup(feature_names, d.actor_features, "feature map", item, d.name,
                                          "answer.actor_features");
-    const bool own_target = d.learner == LearnerKind::greedy_gq || d.learner == LearnerKind::off_pac;
-    if (!own_target) {
-      const std::string target = d.target.empty() && d.learner == LearnerKind::td ? blueprint_.behaviour : d.target;
+    if (!kind.own_target) {
+      const std::string target = d.target.empty() && kind.on_policy ? blueprint_.behaviour : d.target;
       cd.target = c.lookup(policy_names, target, "policy", item, d.name, "question.target");
     } else if (!d.target.empty()) {
       c.error(item, d.name, "question.target",
-              std::string("a ") + learner_kind_name(d.learner) + " demon learns its own target policy; remove it");
+              std::string("a ") + kind.name + " demon learns its own target policy; remove it");
     }
     cd.reward = c.lookup(signal_names_, d.reward, "signal", item, d.name, "question.r");
     cd.z = c.lookup(signal_names_, d.z, "signal", item, d.name, "question.z");
@@ -253,12 +243,11 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
       case PolicyKind::perturbed_gibbs: {
         cp.demon = c.lookup(demon_names, p.demon, "demon", item, p.name, "demon");
         if (cp.demon != kNone) {
-          const LearnerKind k = blueprint_.demons[cp.demon].learner;
-          const bool values = k == LearnerKind::gq || k == LearnerKind::greedy_gq;
-          if (!values && k != LearnerKind::off_pac)
+          const LearnerKindInfo& k = learner_kind(blueprint_.demons[cp.demon].learner);
+          if (!k.readable_by_policies())
             c.error(item, p.name, "demon",
-                    "demon '" + p.demon + "' is a " + learner_kind_name(k) +
-                        " demon: expected a gq, greedy_gq or off_pac demon (one with action values or preferences)");
+                    "demon '" + p.demon + "' is a " + k.name + " demon: expected a " + policy_readable_kinds() +
+                        " demon (one with action values or preferences)");
         }
         if (p.kind == PolicyKind::epsilon_greedy && !(p.epsilon >= 0 && p.epsilon <= 1))
           c.error(item, p.name, "epsilon", "epsilon " + std::to_string(p.epsilon) + ": expected a value in [0, 1]");
@@ -278,9 +267,10 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
   }
   behaviour_ = c.lookup(policy_names, blueprint_.behaviour, "policy", "behaviour", "", "behaviour");
   for (auto& d : demons_)
-    if (d.decl.learner == LearnerKind::td && d.target != kNone && d.target != behaviour_)
+    if (learner_kind(d.decl.learner).on_policy && d.target != kNone && d.target != behaviour_)
       c.error("demon '" + d.decl.name + "'", d.decl.name, "question.target",
-              "a td demon is on-policy: its target must be the behaviour '" + blueprint_.behaviour +
+              std::string("a ") + learner_kind(d.decl.learner).name +
+                  " demon is on-policy: its target must be the behaviour '" + blueprint_.behaviour +
                   "' (use gtd for another target)");
   if (!c.errors.empty()) throw ModelErrors(std::move(c.errors));
 
@@ -289,7 +279,8 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
   std::vector<std::vector<std::pair<Index, Index>>> members;  // per bank: (column, demon)
   for (Index id = 0; id < demons_.size(); ++id) {
     CompiledDemon& d = demons_[id];
-    if (!is_prediction(d.decl.learner)) {
+    const LearnerKindInfo& kind = learner_kind(d.decl.learner);
+    if (kind.solo()) {
       d.slot = static_cast<Index>(solo_.size());
       solo_.push_back(id);
       continue;
@@ -298,11 +289,11 @@ HordeModel::HordeModel(HordeBlueprint blueprint, const SignalTable& environment_
                                      static_cast<double>(d.decl.trace.threshold), static_cast<int>(d.decl.trace.kind));
     auto [it, fresh] = bank_of.emplace(key, static_cast<Index>(banks_.size()));
     if (fresh) {
-      banks_.push_back({prediction_kind(d.decl.learner), d.features, d.decl.trace, {}, {}, {}});
+      banks_.push_back({*kind.bank, d.features, d.decl.trace, {}, {}, {}});
       members.emplace_back();
     }
     CompiledBank& bank = banks_[it->second];
-    const Index target = d.decl.learner == LearnerKind::td ? kNone : d.target;
+    const Index target = kind.on_policy ? kNone : d.target;
     CompiledColumn column{d.gamma, d.lambda, d.interest, target};
     auto same = [&](const CompiledColumn& x) {
       return x.gamma == column.gamma && x.lambda == column.lambda && x.interest == column.interest &&

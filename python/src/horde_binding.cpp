@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include "core/horde/learner_kinds.h"
 #include "core/horde/state_archive.h"
 #include "core/rng.h"
 #include "dsl/canonical_yaml.h"
@@ -207,7 +208,7 @@ py::array PyHorde::weights(py::handle owner, const py::handle& name) const {
   const CompiledDemon& demon = model_->model().demons()[d];
   const std::span<const Real> solo = horde_->solo_weights(d);
   if (!solo.empty()) {
-    const bool action_values = demon.decl.learner != LearnerKind::off_pac;
+    const bool action_values = learner_kind(demon.decl.learner).action_values;
     const std::size_t A = model_->model().actions();
     if (action_values)
       return read_only(py::array(py::dtype::of<Real>(), {solo.size() / A, A}, {A * sizeof(Real), sizeof(Real)},
