@@ -27,14 +27,15 @@ check() {  # check NAME EXPECTED_STATUS EXPECTED_STDERR_PART -- command...
 targets=$root/bench/targets.csv
 check "table" 0 "" -- awk -v targets="$targets" -f "$awk_script" "$here/learners.json" "$here/tile_coding.json"
 if ! diff -u "$here/expected_table.md" "$scratch/out"; then echo "FAIL table: output differs"; failures=$((failures + 1)); fi
-check "strict exits 3 on a missed target" 3 "" -- awk -v targets="$targets" -v strict=1 -f "$awk_script" \
-  "$here/learners.json" "$here/tile_coding.json"
-
-# A target every case meets: --strict exits 0.
-sed 's/,4,BM_StraightforwardGTD/,7,BM_StraightforwardGTD/' "$targets" >"$scratch/met.csv"
-check "strict exits 0 when all are met" 0 "" -- awk -v targets="$scratch/met.csv" -v strict=1 -f "$awk_script" \
+check "strict exits 0 when all are met" 0 "" -- awk -v targets="$targets" -v strict=1 -f "$awk_script" \
   "$here/learners.json" "$here/tile_coding.json"
 grep -qF "4 of 4 targets met" "$scratch/out" || { echo "FAIL all met: summary line"; failures=$((failures + 1)); }
+
+# A target the GTD case misses: --strict exits 3.
+sed 's/,8,BM_StraightforwardGTD/,4,BM_StraightforwardGTD/' "$targets" >"$scratch/missed.csv"
+check "strict exits 3 on a missed target" 3 "" -- awk -v targets="$scratch/missed.csv" -v strict=1 -f "$awk_script" \
+  "$here/learners.json" "$here/tile_coding.json"
+grep -qF "3 of 4 targets met" "$scratch/out" || { echo "FAIL one missed: summary line"; failures=$((failures + 1)); }
 
 # Bad input: each names the file and line, or what is missing, and exits 1.
 check "missing case" 1 "no measurement of BM_TileCoder18x16 in the benchmark output" -- \
