@@ -173,4 +173,10 @@ void RoleSeries::load(StateReader& in) {
   }
 }
 
+void RoleSeries::load_agent(std::size_t agent, StateReader& in) {
+  if (env_.config().parameter_sharing)
+    throw std::logic_error("RoleSeries::load_agent: with parameter sharing the agents' weights are one set");
+  hordes_.at(agent)->load(in);
+}
+
 }  // namespace horde::soccer

@@ -92,6 +92,11 @@ class RoleSeries {
   // simulator state is needed).
   void save(StateWriter& out) const;
   void load(StateReader& in);
+  // One agent's Horde from a Horde saved on its own (Horde::save, as a plain run's checkpoint
+  // begins, e.g. an offline replay of the agent's experience): the Horde's part is read, an
+  // environment's state after it is not. The saved Horde must come from the same model.
+  // Meaningless with parameter sharing (the agents' weights are one set): std::logic_error.
+  void load_agent(std::size_t agent, StateReader& in);
 
  private:
   void observe(const AgentStep& step, std::uint64_t game, std::vector<double>& out) const;

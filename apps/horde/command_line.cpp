@@ -1,6 +1,7 @@
 #include "apps/horde/command_line.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "apps/horde/multirun.h"
 #include "apps/horde/whole_number.h"
@@ -80,6 +81,11 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "  evaluate RUN_DIR [--games N] [--first-game G] [--out DIR]\n"
      "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
      "                         held-out games (default 100 from game 1000000) beside its baseline\n"},
+    {"evaluate",
+     "  evaluate RUN_DIR --agents-from DIR1,DIR2,... [--games N] [--first-game G] [--out DIR]\n"
+     "                         the same with each learning agent's Horde (slot order) from a finished offline\n"
+     "                         replay run of the series' model instead of the series' checkpoint\n"
+     "                         (scripts/offline_relearn.sh; default --out RUN_DIR/offline/evaluation)\n"},
     {"plot",
      "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
      "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"
@@ -191,6 +197,12 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.games = parse_count("--games", value("--games"));
     } else if (flag_is("--first-game")) {
       c.first_game = parse_count("--first-game", value("--first-game"));
+    } else if (flag_is("--agents-from")) {
+      std::istringstream list(value("--agents-from"));
+      for (std::string folder; std::getline(list, folder, ',');) c.agents_from.push_back(folder);
+      if (c.agents_from.empty() || std::find(c.agents_from.begin(), c.agents_from.end(), "") != c.agents_from.end())
+        throw UsageError("--agents-from: expected run folders separated by commas (one per learning agent, in slot "
+                         "order), got an empty name");
     } else if (arg == "--provenance") {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
@@ -225,7 +237,8 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (!c.metric.empty() && c.command != "plot") throw UsageError("--metric goes with plot");
   if (c.command == "plot" && (c.positional.empty() || !c.overrides.empty()))
     throw UsageError("plot: expected one or more RUN_DIRs and no overrides");
-  if ((c.games || c.first_game) && c.command != "evaluate") throw UsageError("--games and --first-game go with evaluate");
+  if ((c.games || c.first_game || !c.agents_from.empty()) && c.command != "evaluate")
+    throw UsageError("--games, --first-game and --agents-from go with evaluate");
   if (c.command == "evaluate" && (c.positional.size() != 1 || !c.overrides.empty()))
     throw UsageError("evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides");
   const bool needs_one = c.command == "run" || c.command == "check" || c.command == "print-config";

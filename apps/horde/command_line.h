@@ -29,6 +29,7 @@ struct CommandLine {
   bool quiet = false;                  // --quiet: no progress on stderr
   std::optional<std::size_t> games;    // evaluate --games N
   std::optional<std::size_t> first_game;  // evaluate --first-game G
+  std::vector<std::string> agents_from;   // evaluate --agents-from DIR1,DIR2,...: one offline run per learning agent
   std::string metric;                  // plot --metric NAME
   std::string side = "both";           // diff --side a|b|both: which side the overrides apply to
   bool multirun = false;               // -m/--multirun: overrides may list values (a,b,c, range(), choice())

@@ -2,12 +2,15 @@
 // frozen (no exploration, no learning), played on held-out game seeds beside the baseline on
 // the same seeds. Writes games.csv, baseline.csv and summary.json (each side's tally and the
 // paired goal-difference advantage with its 95 % confidence interval) into RUN_DIR/evaluation
-// (or --out), and prints them.
+// (or --out), and prints them. With --agents-from DIR1,DIR2,... the agents' Hordes come from
+// offline replay runs of their experience instead (offline_agents.h; RUN_DIR/offline/evaluation).
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "apps/horde/commands.h"
 #include "apps/horde/json_file.h"
+#include "apps/horde/offline_agents.h"
 #include "apps/horde/recorded_config.h"
 #include "apps/horde/series_records.h"
 #include "apps/horde/statistics.h"
@@ -40,20 +43,32 @@ const soccer::SoccerRolesEnvironment& soccer_series(const LoadedHorde& loaded, c
 
 int evaluate_command(const CommandLine& c) {
   const std::string& folder = c.positional[0];
-  const RunRecord trained = RunRecord::open_finished(folder);
+  const bool offline = !c.agents_from.empty();  // the agents' Hordes from offline runs, not the series' checkpoint
+  const RunRecord trained = RunRecord::open_finished(folder, !offline);
   const std::string yaml = trained.read_text("config.yaml");
   LoadedHorde loaded = load_recorded_config(trained, yaml);
   const soccer::SoccerRolesEnvironment& env = soccer_series(loaded, folder);
   const RunSettings& run = loaded.compiled.run;
   soccer::RoleSeries series(env, *loaded.compiled.model, run.seed, c.threads.value_or(1));
-  {
+  Json agents_from;
+  if (offline) {
+    agents_from = load_offline_agents(series, env.config(), folder, yaml, c.agents_from);
+    if (std::filesystem::exists(trained.checkpoint_file())) {  // the online agents, to compare weights with
+      soccer::RoleSeries online(env, *loaded.compiled.model, run.seed, 1);
+      StateReader in(trained.checkpoint_file(), hash_name(yaml));
+      online.load(in);
+      const std::vector<bool> same = same_weights(series, online);
+      for (std::size_t k = 0; k < same.size(); ++k) agents_from[k]["weights_equal_online"] = same[k];
+    }
+  } else {
     StateReader in(trained.checkpoint_file(), hash_name(yaml));
     series.load(in);  // the agents' Hordes; the series' own fields that follow are not needed
   }
   const std::size_t games = c.games.value_or(kDefaultGames);
   const std::size_t first = c.first_game.value_or(kHeldOutFirstGame);
   const std::string baseline_team = run.compare_with == "none" ? "hand_tuned" : run.compare_with;
-  const RunRecord out(c.out.empty() ? (trained.folder() / "evaluation").string() : c.out, "evaluation");
+  const std::filesystem::path default_out = trained.folder() / (offline ? "offline/evaluation" : "evaluation");
+  const RunRecord out(c.out.empty() ? default_out.string() : c.out, "evaluation");
   CsvLog ours_csv(out.path("games.csv"), kGamesHeader), theirs_csv(out.path("baseline.csv"), kGamesHeader);
   std::vector<soccer::GameRecord> ours, theirs;
   for (std::size_t g = first; g < first + games; ++g) {
@@ -69,12 +84,21 @@ int evaluate_command(const CommandLine& c) {
                {"first_game", first},
                {"games", games},
                {"baseline_team", baseline_team},
+               {"agents_from", offline ? agents_from : Json("the series' checkpoint")},
                {"learned", series_json(ours, games)},
                {"baseline", series_json(theirs, games)},
                {"advantage", {{"mean_goal_difference", adv.mean}, {"ci95_low", adv.ci_low}, {"ci95_high", adv.ci_high}}}};
   out.write_text("summary.json", json_text(json));
   std::cout << "evaluation of " << folder << " (frozen, no exploration), games " << first << ".." << first + games - 1
-            << ":\n  learned:     " << soccer::format_series(tally(ours, 0, ours.size())) << "\n  " << baseline_team
+            << ":\n";
+  for (const Json& a : agents_from)
+    std::cout << "  agent" << a["slot"].get<int>() << " from " << a["folder"].get<std::string>() << " (offline, replayed "
+              << a["replayed"].get<std::string>() << ")"
+              << (!a.contains("weights_equal_online")     ? ""
+                  : a["weights_equal_online"].get<bool>() ? ": weights bit-identical to the series' checkpoint"
+                                                          : ": weights differ from the series' checkpoint")
+              << "\n";
+  std::cout << "  learned:     " << soccer::format_series(tally(ours, 0, ours.size())) << "\n  " << baseline_team
             << ": " << soccer::format_series(tally(theirs, 0, theirs.size())) << "\n";
   char line[160];
   std::snprintf(line, sizeof line, "  advantage per game: %+.2f goals, 95 %% CI [%+.2f, %+.2f]\n", adv.mean,

@@ -65,10 +65,10 @@ RunRecord RunRecord::reopen(const std::string& folder, bool extending) {
   return record;
 }
 
-RunRecord RunRecord::open_finished(const std::string& folder) {
+RunRecord RunRecord::open_finished(const std::string& folder, bool need_checkpoint) {
   if (!fs::is_directory(folder)) throw std::runtime_error(folder + ": no such run folder");
   RunRecord record{fs::path(folder)};
-  if (!fs::exists(record.checkpoint_file()))
+  if (need_checkpoint && !fs::exists(record.checkpoint_file()))
     throw std::runtime_error(folder + ": no learned weights to evaluate (" + record.checkpoint_file().string() +
                              " is missing: the run needs run.checkpoint_every > 0)");
   return record;

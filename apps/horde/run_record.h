@@ -44,8 +44,8 @@ class RunRecord {
   // (and not extending), still running (its process alive on this host), or holds no checkpoint.
   static RunRecord reopen(const std::string& folder, bool extending = false);
   // An existing run folder whatever its status, to read (`horde evaluate`): std::runtime_error
-  // when it is missing or holds no checkpoint.
-  static RunRecord open_finished(const std::string& folder);
+  // when it is missing or (with `need_checkpoint`) holds no checkpoint.
+  static RunRecord open_finished(const std::string& folder, bool need_checkpoint = true);
 
   const std::filesystem::path& folder() const noexcept { return folder_; }
   std::filesystem::path path(const std::string& name) const { return folder_ / name; }
