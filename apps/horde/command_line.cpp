@@ -85,7 +85,7 @@ const std::vector<std::pair<std::string, std::string>> kUsage = {
      "  evaluate RUN_DIR --agents-from DIR1,DIR2,... [--games N] [--first-game G] [--out DIR]\n"
      "                         the same with each learning agent's Horde (slot order) from a finished offline\n"
      "                         replay run of the series' model instead of the series' checkpoint\n"
-     "                         (scripts/offline_relearn.sh; default --out RUN_DIR/offline/evaluation)\n"},
+     "                         (scripts/offline_relearn.sh; default --out RUN_DIR/evaluation_offline)\n"},
     {"plot",
      "  plot RUN_DIR... [--out FILE.png] [--metric NAME]\n"
      "                         learning curves as PNG (gnuplot): a series' goal difference and win rate per\n"

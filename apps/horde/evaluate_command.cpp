@@ -3,9 +3,11 @@
 // the same seeds. Writes games.csv, baseline.csv and summary.json (each side's tally and the
 // paired goal-difference advantage with its 95 % confidence interval) into RUN_DIR/evaluation
 // (or --out), and prints them. With --agents-from DIR1,DIR2,... the agents' Hordes come from
-// offline replay runs of their experience instead (offline_agents.h; RUN_DIR/offline/evaluation).
+// offline replay runs of their experience instead (offline_agents.h; RUN_DIR/evaluation_offline).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "apps/horde/commands.h"
@@ -39,6 +41,16 @@ const soccer::SoccerRolesEnvironment& soccer_series(const LoadedHorde& loaded, c
   return *env;
 }
 
+// The series' learning agents as its run built them: RUPEE monitored when the run logged it
+// (their checkpoints hold the monitors then).
+std::unique_ptr<soccer::RoleSeries> series_agents(const soccer::SoccerRolesEnvironment& env, const LoadedHorde& loaded,
+                                                  std::size_t threads) {
+  const RunSettings& run = loaded.compiled.run;
+  auto series = std::make_unique<soccer::RoleSeries>(env, *loaded.compiled.model, run.seed, threads);
+  if (std::find(run.metrics.begin(), run.metrics.end(), "rupee") != run.metrics.end()) series->monitor_rupee();
+  return series;
+}
+
 }  // namespace
 
 int evaluate_command(const CommandLine& c) {
@@ -49,15 +61,16 @@ int evaluate_command(const CommandLine& c) {
   LoadedHorde loaded = load_recorded_config(trained, yaml);
   const soccer::SoccerRolesEnvironment& env = soccer_series(loaded, folder);
   const RunSettings& run = loaded.compiled.run;
-  soccer::RoleSeries series(env, *loaded.compiled.model, run.seed, c.threads.value_or(1));
+  const std::unique_ptr<soccer::RoleSeries> agents = series_agents(env, loaded, c.threads.value_or(1));
+  soccer::RoleSeries& series = *agents;
   Json agents_from;
   if (offline) {
     agents_from = load_offline_agents(series, env.config(), folder, yaml, c.agents_from);
     if (std::filesystem::exists(trained.checkpoint_file())) {  // the online agents, to compare weights with
-      soccer::RoleSeries online(env, *loaded.compiled.model, run.seed, 1);
+      const std::unique_ptr<soccer::RoleSeries> online = series_agents(env, loaded, 1);
       StateReader in(trained.checkpoint_file(), hash_name(yaml));
-      online.load(in);
-      const std::vector<bool> same = same_weights(series, online);
+      online->load(in);
+      const std::vector<bool> same = same_weights(series, *online);
       for (std::size_t k = 0; k < same.size(); ++k) agents_from[k]["weights_equal_online"] = same[k];
     }
   } else {
@@ -67,7 +80,7 @@ int evaluate_command(const CommandLine& c) {
   const std::size_t games = c.games.value_or(kDefaultGames);
   const std::size_t first = c.first_game.value_or(kHeldOutFirstGame);
   const std::string baseline_team = run.compare_with == "none" ? "hand_tuned" : run.compare_with;
-  const std::filesystem::path default_out = trained.folder() / (offline ? "offline/evaluation" : "evaluation");
+  const std::filesystem::path default_out = trained.folder() / (offline ? "evaluation_offline" : "evaluation");
   const RunRecord out(c.out.empty() ? default_out.string() : c.out, "evaluation");
   CsvLog ours_csv(out.path("games.csv"), kGamesHeader), theirs_csv(out.path("baseline.csv"), kGamesHeader);
   std::vector<soccer::GameRecord> ours, theirs;

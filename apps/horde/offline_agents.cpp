@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <set>
 #include <sstream>
 
 #include "apps/horde/command_line.h"
@@ -68,16 +67,16 @@ std::string model_difference(const std::string& series_yaml, const std::string& 
   return "";
 }
 
-// The first Lua copy (lua/F.lua) that differs between two run folders ("" when none does).
-std::string lua_difference(const RunRecord& series, const RunRecord& offline) {
-  std::set<std::string> names;
-  for (const RunRecord* record : {&series, &offline})
-    if (fs::is_directory(record->path("lua")))
-      for (const auto& e : fs::directory_iterator(record->path("lua"))) names.insert(e.path().filename().string());
-  for (const std::string& name : names) {
-    const std::string file = "lua/" + name;
-    if (series.read_text(file) != offline.read_text(file)) return "its " + file + " differs from the series' (the Lua functions of the model)";
-  }
+// The first Lua copy that the model's functions name (`file: lua/F.lua`) and that differs
+// between the two run folders ("" when none does).
+std::string lua_difference(const RunRecord& series, const RunRecord& offline, const std::string& yaml) {
+  const std::string named = "file: lua/";
+  for (const std::string& line : model_lines(yaml))
+    if (const auto at = line.find(named); at != std::string::npos) {
+      const std::string file = line.substr(at + named.size() - 4);
+      if (series.read_text(file) != offline.read_text(file))
+        return "its " + file + " differs from the series' (the model's Lua functions)";
+    }
   return "";
 }
 
@@ -114,12 +113,12 @@ std::string check_offline_run(const std::string& folder, int slot, const RunReco
     refuse(folder, "its final state was not checkpointed (" +
                        (status.checkpoint_step < 0 ? std::string("no checkpoint")
                                                    : "last checkpoint at step " + std::to_string(status.checkpoint_step)) +
-                       " of " + std::to_string(status.steps) + " steps; a run keeps its final state with "
+                       ", the run ended at step " + std::to_string(status.steps) + "; a run keeps its final state with "
                        "run.checkpoint_every > 0); " + relearn);
   if (const std::string d = model_difference(series_yaml, yaml); !d.empty())
     refuse(folder, "its model differs from the series' (the demons, features, policies and signals, i.e. config.yaml "
                    "without its environment and run sections, must be the series'): " + d + "; " + relearn);
-  if (const std::string d = lua_difference(series, record); !d.empty()) refuse(folder, d + "; " + relearn);
+  if (const std::string d = lua_difference(series, record, yaml); !d.empty()) refuse(folder, d + "; " + relearn);
   return yaml;
 }
 
