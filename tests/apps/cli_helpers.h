@@ -20,9 +20,9 @@ struct Result {
   std::string out;   // stdout and stderr together
 };
 
-// Runs `horde ARGS` through the shell and collects what it printed.
-inline Result run_horde(const std::string& args) {
-  const std::string command = std::string(HORDE_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line and collects what it printed (stdout and stderr).
+inline Result run_shell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -30,6 +30,9 @@ inline Result run_horde(const std::string& args) {
   const int raw = pclose(pipe);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
 }
+
+// Runs `horde ARGS` through the shell and collects what it printed.
+inline Result run_horde(const std::string& args) { return run_shell(std::string(HORDE_BINARY) + " " + args); }
 
 // Starts `horde ARGS` in the background, its stdout and stderr to `log`; its pid (wait for it
 // with waitpid).
