@@ -13,7 +13,7 @@ declare -gA _horde_options=(
   [sweep]="--jobs --out --resume --emit -m --help"
   [run-cell]="--index --help"
   [report]="--out --help"
-  [evaluate]="--games --first-game --out --help"
+  [evaluate]="--games --first-game --agents-from --out --help"
   [plot]="--out --metric --help"
   [check]="--help"
   [print-config]="--provenance --help"
@@ -61,7 +61,7 @@ _horde() {
   [[ $prev == "=" || $cur == "=" ]] && return 0
   # Option values.
   case $prev in
-    --out | --resume)
+    --out | --resume | --agents-from)
       compopt -o filenames 2>/dev/null
       COMPREPLY=($(compgen -d -- "$cur"))
       return 0
@@ -87,7 +87,7 @@ _horde() {
   for ((i = 2; i < COMP_CWORD; ++i)); do
     word=${COMP_WORDS[i]}
     case $word in
-      --out | --resume | --threads | --jobs | --emit | --index | --metric | --games | --first-game) ((++i)) ;;
+      --out | --resume | --agents-from | --threads | --jobs | --emit | --index | --metric | --games | --first-game) ((++i)) ;;
       -*) ;;
       =) ((++i)) ;;
       *)
