@@ -80,6 +80,27 @@ std::string lua_difference(const RunRecord& series, const RunRecord& offline, co
   return "";
 }
 
+// When the offline run replayed the series' own experience of agent `slot` but stopped before
+// its end (run.steps reached), what it missed; "" otherwise (or when the series' summary.json,
+// written when it ends, does not say how many decisions the agent took).
+std::string unfinished_replay(const RunRecord& series, int slot, const std::string& yaml, std::uint64_t steps) {
+  const fs::path own = series.path("experience_agent" + std::to_string(slot) + ".hxp");
+  std::error_code ec;
+  if (!fs::equivalent(section_value(yaml, "environment", "file"), own, ec) || ec || !fs::exists(series.path("summary.json")))
+    return "";
+  std::uint64_t decisions = 0;
+  try {
+    const Json summary = read_json_file(series.path("summary.json"));
+    for (const Json& agent : summary.at("agents"))
+      if (agent.at("slot").get<int>() == slot) decisions = agent.at("decisions").get<std::uint64_t>();
+  } catch (const std::exception&) {
+    return "";  // not a summary that says (the model check and the checkpoint's own checks remain)
+  }
+  if (decisions == 0 || decisions == steps) return "";
+  return "its replay of " + own.string() + " stopped after " + std::to_string(steps) + " of the agent's " +
+         std::to_string(decisions) + " decisions (run.steps ended it)";
+}
+
 [[noreturn]] void refuse(const std::string& folder, const std::string& what) {
   throw UsageError("evaluate --agents-from: " + folder + ": " + what);
 }
@@ -115,6 +136,7 @@ std::string check_offline_run(const std::string& folder, int slot, const RunReco
                                                    : "last checkpoint at step " + std::to_string(status.checkpoint_step)) +
                        ", the run ended at step " + std::to_string(status.steps) + "; a run keeps its final state with "
                        "run.checkpoint_every > 0); " + relearn);
+  if (const std::string d = unfinished_replay(series, slot, yaml, status.steps); !d.empty()) refuse(folder, d + "; " + relearn);
   if (const std::string d = model_difference(series_yaml, yaml); !d.empty())
     refuse(folder, "its model differs from the series' (the demons, features, policies and signals, i.e. config.yaml "
                    "without its environment and run sections, must be the series'): " + d + "; " + relearn);

@@ -5,7 +5,8 @@
 // (scripts/offline_relearn.sh does the whole check).
 //
 // An offline folder is accepted when it is a finished replay run (status done, environment
-// type replay, a checkpoint of its last step) of the series' model: its config.yaml without
+// type replay, a checkpoint of its last step, and, when it replayed the series' own file of the
+// agent, as many steps as the agent's decisions) of the series' model: its config.yaml without
 // the environment and run sections (and the Lua copies it names) equals the series'. Only the
 // Horde's part of its checkpoint is read (the replay's file position after it is not).
 #pragma once

@@ -2,8 +2,8 @@
 // the replay environment (scripts/offline_relearn.sh) gives the independent learners' weights bit
 // for bit, so the offline policy (horde evaluate --agents-from) plays exactly the online one's
 // held-out games; --agents-from refuses, with exit status 2 and the folder named, what is not a
-// finished replay run of the series' model, a folder count other than the learning agents', and
-// a series whose agents share their weights.
+// finished replay run of the series' model (or stopped before the end of the agent's experience),
+// a folder count other than the learning agents', and a series whose agents share their weights.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,18 +93,24 @@ TEST_F(OfflineRelearn, AgentsFromRefusesWhatIsNotTheSeriesOfflineRun) {
   replay("series", 2, "agent2", "run.checkpoint_every=1000000000");
   replay("series", 1, "no_checkpoint", "run.checkpoint_every=0");
   replay("series", 1, "other_model", "run.checkpoint_every=1000000000 demons.roles.learner.alpha=0.02");
+  replay("series", 1, "cut_short", "run.checkpoint_every=1000000000 run.steps=100");
   fs::copy(dir_ / "agent1", dir_ / "interrupted", fs::copy_options::recursive);
   {
     std::string status = read(dir_ / "interrupted/status.json");
     status.replace(status.find("\"done\""), 6, "\"interrupted\"");
     std::ofstream(dir_ / "interrupted/status.json") << status;
   }
+  fs::copy(dir_ / "agent1", dir_ / "edited", fs::copy_options::recursive);
+  std::ofstream(dir_ / "edited/config.yaml", std::ios::app) << "# edited after the run\n";
   expect_refused("agent1", "1 folder for the 2 learning agents of " + at("series"));
   expect_refused("agent1,agent2,agent1", "3 folders for the 2 learning agents");
   expect_refused("series,agent2", at("series") + ": not an offline replay run (its environment is 'soccer_roles'");
   expect_refused("agent1,missing", at("missing") + ": no such run folder");
   expect_refused("interrupted,agent2", at("interrupted") + ": not a finished replay run (status interrupted)");
   expect_refused("no_checkpoint,agent2", at("no_checkpoint") + ": its final state was not checkpointed (no checkpoint");
+  expect_refused("cut_short,agent2", at("cut_short") + ": its replay of " + at("series") +
+                                        "/experience_agent1.hxp stopped after 100 of the agent's ");
+  expect_refused("edited,agent2", at("edited") + ": its checkpoint does not load into agent 1: ");
   expect_refused("agent1,other_model", at("other_model") + ": its model differs from the series' (");
   expect_refused("agent1,other_model", "in its demons section, 'alpha: 0.02' where the series has 'alpha: 0.01'");
 
