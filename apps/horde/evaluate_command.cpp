@@ -61,8 +61,8 @@ int evaluate_command(const CommandLine& c) {
   LoadedHorde loaded = load_recorded_config(trained, yaml);
   const soccer::SoccerRolesEnvironment& env = soccer_series(loaded, folder);
   const RunSettings& run = loaded.compiled.run;
-  const std::unique_ptr<soccer::RoleSeries> agents = series_agents(env, loaded, c.threads.value_or(1));
-  soccer::RoleSeries& series = *agents;
+  const std::unique_ptr<soccer::RoleSeries> learned = series_agents(env, loaded, c.threads.value_or(1));
+  soccer::RoleSeries& series = *learned;
   Json agents_from;
   if (offline) {
     agents_from = load_offline_agents(series, env.config(), folder, yaml, c.agents_from);

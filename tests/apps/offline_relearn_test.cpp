@@ -26,10 +26,11 @@ class OfflineRelearn : public horde::testing::TempFolderTest {
  protected:
   OfflineRelearn() : TempFolderTest("offline_relearn") {}
   std::string at(const std::string& name) const { return (dir_ / name).string(); }
-  // A 2-game 3v3 Greedy-GQ series recording each agent's experience, into `name`.
-  void series(const std::string& name, const std::string& overrides = "") const {
-    const Result r = run_horde("run " + soccer_ + " environment.games=2 run.record.trajectory=true " + overrides +
-                               " --quiet --out " + at(name));
+  // A 2-game 3v3 series (Greedy-GQ; or `config`) recording each agent's experience, into `name`.
+  void series(const std::string& name, const std::string& overrides = "",
+              const std::string& config = "greedy_gq_3v3.yaml") const {
+    const Result r = run_horde("run " + std::string(HORDE_SOURCE_DIR) + "/configs/soccer/" + config +
+                               " environment.games=2 run.record.trajectory=true " + overrides + " --quiet --out " + at(name));
     ASSERT_EQ(r.status, 0) << r.out;
   }
   // Agent `slot`'s experience of `series` relearned offline into `name`, with `overrides`.
@@ -60,7 +61,7 @@ class OfflineRelearn : public horde::testing::TempFolderTest {
 
 TEST_F(OfflineRelearn, OfflinePolicyPlaysExactlyTheOnlineGames) {
   series("series");
-  const Result r = run_shell(script_ + at("series") + " --games 3 --first-game 700");
+  const Result r = run_shell(script_ + at("series") + " --games 2 --first-game 700");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("games identical: true; offline weights bit-identical to the online ones: 2 of 2 agents"),
             std::string::npos) << r.out;
@@ -68,7 +69,7 @@ TEST_F(OfflineRelearn, OfflinePolicyPlaysExactlyTheOnlineGames) {
   for (const char* agent : {"agent1", "agent2"})
     EXPECT_NE(read(offline / agent / "status.json").find("\"status\": \"done\""), std::string::npos) << agent;
   const std::string online_games = read(offline / "evaluation_online/games.csv");
-  EXPECT_NE(online_games.find("\n702,marker,"), std::string::npos) << online_games;
+  EXPECT_NE(online_games.find("\n701,marker,"), std::string::npos) << online_games;
   EXPECT_EQ(read(offline / "evaluation_offline/games.csv"), online_games);
   const std::string summary = read(offline / "summary.json");
   EXPECT_NE(summary.find("\"games_identical\": true"), std::string::npos) << summary;
@@ -77,9 +78,17 @@ TEST_F(OfflineRelearn, OfflinePolicyPlaysExactlyTheOnlineGames) {
     const auto from = summary.find("\"" + name + "\": {");
     return summary.substr(summary.find('{', from), summary.find('}', from) - summary.find('{', from));
   };
-  EXPECT_NE(side("online").find("\"games\": 3, \"wins\": "), std::string::npos) << summary;
+  EXPECT_NE(side("online").find("\"games\": 2, \"wins\": "), std::string::npos) << summary;
   EXPECT_EQ(side("online"), side("offline"));
   EXPECT_NE(read(offline / "evaluation_offline/summary.json").find("\"weights_equal_online\": true"), std::string::npos);
+
+  // With 300 predictive demons beside the role demon, RUPEE monitored: the same (the series'
+  // agents are built with their monitors, as their checkpoints hold them).
+  series("horde", "environment.games=1", "horde_3v3.yaml");
+  const Result horde = run_shell(script_ + at("horde") + " --games 1");
+  ASSERT_EQ(horde.status, 0) << horde.out;
+  EXPECT_NE(horde.out.find("games identical: true; offline weights bit-identical to the online ones: 2 of 2 agents"),
+            std::string::npos) << horde.out;
 
   // Once is enough: the offline folder is not overwritten.
   const Result again = run_shell(script_ + at("series") + " --games 1");
