@@ -1,6 +1,7 @@
 #include "apps/horde/command_line.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "apps/horde/commands.h"
 #include "apps/horde/multirun.h"
@@ -139,6 +140,12 @@ CommandLine parse_command_line(int argc, char** argv) {
       c.first_game = parse_count("--first-game", value("--first-game"));
     } else if (flag_is("--policy")) {
       c.policy = value("--policy");
+    } else if (flag_is("--agents-from")) {
+      std::istringstream list(value("--agents-from"));
+      for (std::string folder; std::getline(list, folder, ',');) c.agents_from.push_back(folder);
+      if (c.agents_from.empty() || std::find(c.agents_from.begin(), c.agents_from.end(), "") != c.agents_from.end())
+        throw UsageError("--agents-from: expected run folders separated by commas (one per learning agent, in slot "
+                         "order), got an empty name");
     } else if (arg == "--provenance") {
       c.provenance = true;
     } else if (arg == "--quiet" || arg == "-q") {
@@ -173,6 +180,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   check_taken(row, !c.policy.empty(), "--policy", "--policy goes");
   if (c.resume.empty()) check_arguments(row, c);  // a resumed run takes its config from the folder
   check_taken(row, c.side != "both", "--side", "--side goes");
+  check_taken(row, !c.agents_from.empty(), "--agents-from", "--agents-from goes");
   const bool list_keys = c.command == "list" && !c.positional.empty() && c.positional[0] == "keys";
   if (list_keys && c.positional.size() != 2) throw UsageError("list keys: expected one CONFIG file");
   if (c.command == "list" && !list_keys && (c.positional.size() > 1 || !c.overrides.empty()))

@@ -47,8 +47,12 @@ const std::vector<Subcommand> kSubcommands = {
      {"  evaluate RUN_DIR [--games N] [--first-game G] [--policy NAME] [--out DIR]\n"
       "                         play a soccer series' learned roles frozen (no exploration, no learning) on\n"
       "                         held-out games (default 100 from game 1000000) beside its baseline; each agent\n"
-      "                         takes the most likely action of the behaviour, or of policy NAME (e.g. greedy)\n"},
-     {"--games", "--first-game", "--policy", "--out"},
+      "                         takes the most likely action of the behaviour, or of policy NAME (e.g. greedy)\n",
+      "  evaluate RUN_DIR --agents-from DIR1,DIR2,... [--games N] [--first-game G] [--out DIR]\n"
+      "                         the same with each learning agent's Horde (slot order) from a finished offline\n"
+      "                         replay run of the series' model instead of the series' checkpoint\n"
+      "                         (scripts/offline_relearn.sh; default --out RUN_DIR/evaluation_offline)\n"},
+     {"--games", "--first-game", "--policy", "--agents-from", "--out"},
      Overrides::refused, 1, 1,
      "evaluate: expected one RUN_DIR (a finished soccer series with a checkpoint) and no overrides", evaluate_command},
     {"plot",
