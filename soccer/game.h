@@ -77,6 +77,8 @@ class Game {
   const RefereeState& referee() const { return referee_; }       // play mode, score, counters
   const WorldModel& world_model(int g) const { return models_[g]; }   // agent g's beliefs
   const AgentControl& control(int g) const { return controls_[g]; }  // agent g's role and intent
+  // Agent g holds field role `role` from the next cycle on, without waiting for its next decision.
+  void assign_field_role(int g, Role role) { controls_[g].field_role = role; }
   const TeamSpec& team(Side s) const { return teams_[side_index(s)]; }  // a team's preset
   RoleStrategy& strategy(Side s) { return *strategies_[side_index(s)]; }  // a team's role strategy
   const GameStats& stats() const { return stats_; }              // counters

@@ -25,6 +25,7 @@ struct RoleEnvironmentConfig {
   int team_size = 5;                 // players per side
   std::uint64_t seed = 1;            // run seed
   StateVariableConfig variables;     // which state variables each agent sees
+  bool decide_on_striker_exit = false;  // an agent that stops being the striker decides at once, as the baselines do
 };
 
 // One learning agent at a decision point.
@@ -54,8 +55,10 @@ class RoleEnvironment {
   void start_game(std::uint64_t game_index);
   // The same against another opponent preset (series played round robin).
   void start_game(std::uint64_t game_index, const std::string& opponent);
-  // Runs to the next decision point or goal; false once the game is over (after closing all
-  // open decisions, which then appear in agents() with terminal = false).
+  // Runs to the next decision point or goal (or, with decide_on_striker_exit, to a cycle where
+  // an agent stopped being the striker: then agents() holds only those agents); false once the
+  // game is over (after closing all open decisions, which then appear in agents() with
+  // terminal = false).
   bool advance();
   // Every learning agent of the left team at this point (slots 1..n-1; slot 0 in 1v1 is excluded).
   const std::vector<AgentStep>& agents() const { return agents_; }
@@ -68,6 +71,10 @@ class RoleEnvironment {
   // Builds agents() at a decision point or goal; striker belief of a slot.
   void close_and_open(bool goal, bool scored);
   bool believes_striker(int slot) const;
+  // Remembers who believes itself striker now; true if an agent stopped being it since the last call.
+  bool striker_left();
+  // Closes (if open) and opens the decision of agent `slot` into agents_.
+  void close_and_open_agent(int slot, bool goal, bool scored);
 
   // Set-up and the game in progress.
   SimParams params_;
@@ -79,6 +86,8 @@ class RoleEnvironment {
   std::array<double, kMaxTeamSize> start_x_{};   // ball x when it was taken
   std::array<int, kMaxTeamSize> start_cycle_{};  // cycle when it was taken
   int stopped_at_ = -1;                          // decision cycle already reported
+  std::array<bool, kMaxTeamSize> striker_{};     // believed striker after the last cycle (decide_on_striker_exit)
+  std::array<bool, kMaxTeamSize> left_striker_{};  // stopped being it in the last cycle
 };
 
 }  // namespace horde::soccer

@@ -14,6 +14,7 @@ RoleEnvironmentConfig game_config(const RoleSeriesConfig& c, std::uint64_t seed)
   g.team_size = c.team_size;
   g.seed = seed;
   g.variables = c.variables;
+  g.decide_on_striker_exit = c.decide_on_striker_exit;
   return g;
 }
 

@@ -111,6 +111,7 @@ RoleSeriesConfig config_from(const Params& p) {
   c.games = static_cast<int>(p.integer("games"));
   c.team = p.text("team");
   c.parameter_sharing = p.boolean("parameter_sharing");
+  c.decide_on_striker_exit = p.boolean("decide_on_striker_exit");
   c.variables.n_start = static_cast<int>(p.integer("state_variables.n_start"));
   const auto n_end = p.integer("state_variables.n_end"), m_max = p.integer("state_variables.m_max");
   c.variables.n_end = n_end == 0 ? c.team_size : static_cast<int>(n_end);
@@ -141,6 +142,10 @@ TypeEntry<EnvironmentBuilder> soccer_roles_entry() {
            boolean_param("parameter_sharing",
                          "the learning agents update one set of weights, each with its own traces, taking turns in "
                          "slot order (false: independent learners, each with its own weights, as in the paper)",
+                         false),
+           boolean_param("decide_on_striker_exit",
+                         "an agent that stops being the striker takes a role at once, as the baselines do (false: it "
+                         "keeps its last role until the next 2 s decision point, the paper's learning interface)",
                          false),
            sim_param()},
           [](const Params& p) -> std::unique_ptr<Environment> {

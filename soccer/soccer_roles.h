@@ -30,6 +30,7 @@ struct RoleSeriesConfig {
   std::string team = "learner";        // our side: learner (the config's demons) or a fixed strategy
   StateVariableConfig variables;       // which state variables each agent sees
   bool parameter_sharing = false;      // one set of weights for all learning agents (role_series.h); false: independent
+  bool decide_on_striker_exit = false; // an agent that stops being the striker takes a role at once (not at the next 2 s point)
   // The opponent of game `index`.
   const std::string& opponent(std::uint64_t index) const { return opponents[index % opponents.size()]; }
   bool learning() const { return team == "learner"; }  // the config's demons choose the roles

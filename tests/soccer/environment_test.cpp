@@ -157,5 +157,48 @@ TEST(RoleEnvironment, HandTunedAdviceFillsThePriorityRoles) {
   EXPECT_EQ(followed, checked);
 }
 
+// With decide_on_striker_exit, an agent that stops being the striker is asked at once (a stop off
+// the 100-cycle grid holding only such agents) and holds the role it is given from that cycle;
+// without it, every stop but a goal's is on the grid.
+TEST(RoleEnvironment, DecideOnStrikerExitAsksTheLeavingStrikerAtOnce) {
+  SimParams p;
+  p.clock.game_cycles = 6000;
+  RoleEnvironmentConfig c;
+  c.team_size = 5;
+  c.variables = {1, 5, 5};
+  for (const bool on : {false, true}) {
+    c.decide_on_striker_exit = on;
+    RoleEnvironment env(p, c);
+    int off_grid = 0, goals = 0;
+    while (env.advance()) {
+      const int cycle = env.game().state().cycle;
+      bool goal = false;
+      for (const AgentStep& a : env.agents()) goal = goal || a.terminal;
+      goals += goal;
+      if (cycle % 100 != 0 && !goal) {
+        ++off_grid;
+        ASSERT_FALSE(env.agents().empty());
+        for (const AgentStep& a : env.agents()) {
+          EXPECT_TRUE(a.must_act);
+          EXPECT_FALSE(a.pseudo_terminal);
+          const int g = player_index(Side::kLeft, a.slot);
+          EXPECT_NE(env.game().control(g).role, Role::kSK) << "slot " << a.slot << " at cycle " << cycle;
+          const int action = (a.hand_tuned_action + 5) % kChoosableRoles;  // not what it held: the change shows
+          env.act(a.slot, action);
+          EXPECT_EQ(env.game().control(g).field_role, kChoosable[action]);
+        }
+      } else {
+        for (const AgentStep& a : env.agents())
+          if (a.must_act) env.act(a.slot, a.hand_tuned_action);
+      }
+    }
+    if (on) {
+      EXPECT_GT(off_grid, 10);  // strikers change many times in two minutes
+    } else {
+      EXPECT_EQ(off_grid, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace horde::soccer
