@@ -321,6 +321,20 @@ TEST(RoleSeries, ShippedConfigsCompileAndPlay) {
   }
 }
 
+// environment.decide_on_striker_exit reaches the game: the series takes the decisions of the
+// strikers' exits as well (more decisions, more time steps), and the default keeps the paper's
+// interface (the same game as a config without the key).
+TEST(RoleSeries, DecideOnStrikerExitAddsTheExitDecisions) {
+  const SoccerConfig paper("greedy_gq_3v3.yaml");
+  const SoccerConfig off("greedy_gq_3v3.yaml", {"environment.decide_on_striker_exit=false"});
+  const SoccerConfig on("greedy_gq_3v3.yaml", {"environment.decide_on_striker_exit=true"});
+  EXPECT_FALSE(paper.env().config().decide_on_striker_exit);
+  EXPECT_TRUE(on.env().config().decide_on_striker_exit);
+  const GameRecord a = paper.series()->play(0), b = off.series()->play(0), c = on.series()->play(0);
+  EXPECT_TRUE(same_games(a, b));
+  EXPECT_GT(c.decisions, a.decisions + 10) << a.decisions;
+}
+
 // Bad soccer configs: a located error naming the key and what was expected.
 TEST(RoleSeries, BadSoccerConfigsGetLocatedErrors) {
   auto errors = [](const std::vector<std::string>& overrides) {
