@@ -14,6 +14,14 @@ if(NOT HORDE_CORE_ONLY)
   add_test(NAME scripts.experiments
            COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts/experiments_test.py)
   set_tests_properties(scripts.experiments PROPERTIES LABELS apps TIMEOUT 120)
+  # scripts/role_effects.py (one decision's effect, docs/EXPERIMENTS.md) on hand-made recordings;
+  # it reads them with the horde Python package, built when pybind11 is found.
+  if(TARGET _horde)
+    add_test(NAME scripts.role_effects
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+                     /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scripts/role_effects_test.py)
+    set_tests_properties(scripts.role_effects PROPERTIES LABELS apps TIMEOUT 120)
+  endif()
   # scripts/horde-completion.bash: completing real command lines in bash (COMP_WORDS, compgen).
   add_test(NAME scripts.completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/completion_test.sh
                                            $<TARGET_FILE:horde> ${PROJECT_SOURCE_DIR})
