@@ -1,10 +1,12 @@
 # A lever of docs/EXPERIMENTS.md ("Then beat it"): Greedy-GQ(λ) over the hand-tuned advice. The
 # role demon's only feature is a one-hot of the role the hand-tuned assignment gives the agent
 # now (the environment's hand_tuned_role signal), so it learns a 12 × 12 table "advised role →
-# role to take" and can do no worse than hand-tuned if it learns the diagonal. The agents share
-# one table (4× the data), explore with ε = 0.3, and take a role at once when they stop being
-# the striker, as the baselines do. Evaluate the greedy table, or the advice itself played
-# through the learner's interface (a check that the interface costs nothing):
+# role to take" whose diagonal is the hand-tuned assignment itself. The agents share
+# one table (4× the data), explore with ε = 0.3, learn slowly (α = 0.001) over 3 000 games with
+# γ = 0.95, and take a role at once when they stop being the striker, as the baselines do.
+# The best learned policy of docs/EXPERIMENTS.md: level with hand-tuned at 5v5, below it at 7v7.
+# Evaluate the greedy table, or the advice itself played through the learner's interface (a
+# check that the interface costs nothing):
 #   horde run configs/experiments/advice_table_5v5.yaml --out runs/advice
 #   horde evaluate runs/advice --policy greedy --games 1000
 #   horde evaluate runs/advice --policy advice --games 1000
@@ -26,6 +28,6 @@ policies:
 demons:
   - name: roles
     learner: {type: greedy_gq, alpha: 0.001, alpha_w: 0, per_feature: true, trace_cap: 2000}
-    question: {target: greedy, gamma: 0.8, r: paper_reward, z: goal_outcome}
+    question: {target: greedy, gamma: 0.95, r: paper_reward, z: goal_outcome}
     answer: {behaviour: behaviour, features: roles, lambda: 0.8}
 run: {compare_with: none}

@@ -383,6 +383,24 @@ TEST_F(HordeCli, ADemonstrationSeriesIsEvaluatedByItsGreedyPolicy) {
   EXPECT_NE(read(dir_ / "greedy/summary.json").find("\"policy\": \"greedy\""), std::string::npos);
 }
 
+// The advice table (configs/experiments/advice_table_5v5.yaml): its `advice` policy plays the
+// hand-tuned advice through the learner's interface, whatever the table learned (the same games
+// after 1 and after 2 training games), and `greedy` plays the table.
+TEST_F(HordeCli, AnAdviceTableSeriesEvaluatesTheAdviceAndTheTable) {
+  const std::string table = std::string(HORDE_SOURCE_DIR) + "/configs/experiments/advice_table_5v5.yaml";
+  for (const char* games : {"1", "2"})
+    ASSERT_EQ(run_horde("run " + table + " environment.games=" + games + " --quiet --out " + at(std::string("t") + games)).status, 0);
+  for (const char* run : {"t1", "t2"}) {
+    const Result advice = run_horde("evaluate " + at(run) + " --games 2 --policy advice --out " + at(std::string(run) + "/advice"));
+    ASSERT_EQ(advice.status, 0) << advice.out;
+    EXPECT_NE(advice.out.find("(frozen, policy advice)"), std::string::npos) << advice.out;
+  }
+  EXPECT_EQ(read(dir_ / "t1/advice/games.csv"), read(dir_ / "t2/advice/games.csv"));
+  const Result greedy = run_horde("evaluate " + at("t2") + " --games 1 --policy greedy --out " + at("t2/greedy"));
+  ASSERT_EQ(greedy.status, 0) << greedy.out;
+  EXPECT_NE(read(dir_ / "t2/greedy/summary.json").find("\"policy\": \"greedy\""), std::string::npos);
+}
+
 // Learning curves as PNG: run.plot draws a series' curve into its folder; horde plot redraws
 // it, overlays folders, and plots a metric of any run; a folder that is no run is an error.
 TEST_F(HordeCli, PlotsAreWrittenAsPng) {
