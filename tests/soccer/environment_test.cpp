@@ -9,14 +9,19 @@
 namespace horde::soccer {
 namespace {
 
+// n players a side against `opponent`, every teammate and opponent among the state variables.
+RoleEnvironmentConfig sides_of(int n, const char* opponent = "marker") {
+  RoleEnvironmentConfig c;
+  c.team_size = n;
+  c.opponent = opponent;
+  c.variables = {1, n, n};
+  return c;
+}
+
 TEST(RoleEnvironment, DecisionsEveryHundredCyclesWithThePapersRewardPieces) {
   SimParams p;
   p.clock.game_cycles = 3000;
-  RoleEnvironmentConfig c;
-  c.team_size = 5;
-  c.opponent = "marker";
-  c.variables = {1, 5, 5};
-  RoleEnvironment env(p, c);
+  RoleEnvironment env(p, sides_of(5));
   int decision_points = 0, actions = 0, closed = 0, pseudo = 0, terminal = 0;
   int last_cycle = -1;
   while (env.advance()) {
@@ -65,10 +70,7 @@ TEST(RoleEnvironment, DecisionsEveryHundredCyclesWithThePapersRewardPieces) {
 TEST(RoleEnvironment, ChosenRolesAreTakenAndBadActionsRejected) {
   SimParams p;
   p.clock.game_cycles = 400;
-  RoleEnvironmentConfig c;
-  c.team_size = 3;
-  c.variables = {1, 3, 3};
-  RoleEnvironment env(p, c);
+  RoleEnvironment env(p, sides_of(3));
   ASSERT_TRUE(env.advance());
   ASSERT_FALSE(env.agents().empty());
   for (const AgentStep& a : env.agents())
@@ -89,11 +91,7 @@ TEST(RoleEnvironment, ChosenRolesAreTakenAndBadActionsRejected) {
 TEST(RoleEnvironment, AGoalClosesEveryOpenDecisionAsTerminal) {
   SimParams p;
   p.clock.game_cycles = 30000;
-  RoleEnvironmentConfig c;
-  c.team_size = 3;
-  c.opponent = "swarm";
-  c.variables = {1, 3, 3};
-  RoleEnvironment env(p, c);
+  RoleEnvironment env(p, sides_of(3, "swarm"));
   bool goal_seen = false;
   while (!goal_seen && env.advance()) {
     for (const AgentStep& a : env.agents()) {
@@ -120,10 +118,7 @@ TEST(RoleEnvironment, HandTunedAdviceFillsThePriorityRoles) {
   SimParams p;
   p.clock.game_cycles = 6000;
   p.perception.mode = PerceptionMode::kFullState;  // one shared belief: the advice cannot clash
-  RoleEnvironmentConfig c;
-  c.team_size = 5;
-  c.variables = {1, 5, 5};
-  RoleEnvironment env(p, c);
+  RoleEnvironment env(p, sides_of(5));
   const std::set<int> first_three = {action_of(Role::kST), action_of(Role::kBM), action_of(Role::kFL)};
   std::set<int> first_four = first_three;
   first_four.insert(action_of(Role::kFR));
@@ -163,9 +158,7 @@ TEST(RoleEnvironment, HandTunedAdviceFillsThePriorityRoles) {
 TEST(RoleEnvironment, DecideOnStrikerExitAsksTheLeavingStrikerAtOnce) {
   SimParams p;
   p.clock.game_cycles = 6000;
-  RoleEnvironmentConfig c;
-  c.team_size = 5;
-  c.variables = {1, 5, 5};
+  RoleEnvironmentConfig c = sides_of(5);
   for (const bool on : {false, true}) {
     c.decide_on_striker_exit = on;
     RoleEnvironment env(p, c);
